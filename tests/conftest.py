@@ -1,0 +1,21 @@
+"""Shared pytest configuration.
+
+Hypothesis profiles: ``default`` (what ``make test`` and CI run) keeps the
+property tests quick on a 2-core machine; ``thorough`` is for hunting bugs by
+hand: ``HYPOTHESIS_PROFILE=thorough make test-fast``.
+"""
+
+import os
+
+# Views tests render off screen; set this before anything imports pyvista.
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+from hypothesis import HealthCheck, settings  # noqa: E402
+
+settings.register_profile(
+    "default", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.register_profile("thorough", max_examples=2000, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
