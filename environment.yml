@@ -1,0 +1,27 @@
+# conda / mamba and Binder (repo2docker reads this file at the repository root).
+#   conda env create -f environment.yml && conda activate graphics-transforms
+#   jupyter lab notebooks/
+# Kept in step with pyproject.toml by tests/test_environment.py.
+# VTK/pyvista come from PyPI (the pip section): those wheels render off screen
+# through EGL, which is what the tests check; apt.txt adds the Mesa libraries on Binder.
+name: graphics-transforms
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - numpy>=1.24
+  - ipywidgets>=8.1
+  - ipyevents>=2.0
+  - matplotlib>=3.7
+  - jupyterlab>=4.2
+  - ipykernel>=6.29
+  - pytest>=8
+  - hypothesis>=6.100
+  - scipy>=1.11
+  - nbval>=0.11
+  - pyyaml>=6
+  - pip:
+      - pyvista[jupyter]>=0.44
+      - playwright>=1.45
+      - -e .
