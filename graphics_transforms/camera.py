@@ -93,7 +93,8 @@ def camera_frame(eye, coi, up=(0.0, 1.0, 0.0)) -> tuple[np.ndarray, np.ndarray, 
         )
     u = u / un
     v = np.cross(u, w)  # corrected EQ 1: v = u x w is UP (the printed w x u points down)
-    return u, v, np.broadcast_to(w, u.shape).copy()
+    # + 0.0 turns -0.0 into 0.0 so printed frames read cleanly
+    return u + 0.0, v + 0.0, np.broadcast_to(w, u.shape) + 0.0
 
 
 def camera_frame_book(eye, coi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -121,4 +122,4 @@ def camera_frame_book(eye, coi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     w, _ = _view_direction(eye, coi)  # EQ 1: w = COI - EYE
     u = np.cross(w, [0.0, 1.0, 0.0])  # EQ 1: u = w x (0, 1, 0)
     v = np.cross(w, u)  # EQ 1 as printed: v = w x u (points DOWN)
-    return u, v, w
+    return u + 0.0, v + 0.0, w + 0.0

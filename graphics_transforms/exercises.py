@@ -1,0 +1,335 @@
+"""Checkers for the notebooks' exercises: feedback that names the mistake.
+
+Numpy only (no widgets), so the checkers are testable alone and nbval can
+compare their plain-text output. A checker returns a :class:`Feedback`: true
+when the answer is right, with a message saying what is wrong otherwise:
+
+>>> import numpy as np
+>>> from graphics_transforms import rotate_z
+>>> from graphics_transforms.exercises import check_array, common_matrix_mistakes
+>>> check_array(rotate_z(0.3).T, rotate_z(0.3))
+✗ this is the transpose: did you use row vectors (EQ 7)? (For a rotation the transpose is also the inverse: check the angle's sign.)
+>>> check_array(rotate_z(np.degrees(0.3)), rotate_z(0.3),
+...             mistakes=common_matrix_mistakes(rotate_z, 0.3))
+✗ looks like degrees passed as radians: convert with np.radians(...) first
+"""
+
+from __future__ import annotations
+
+import html
+from collections.abc import Callable, Mapping
+
+import numpy as np
+
+__all__ = [
+    "Feedback",
+    "check_array",
+    "check_quaternion",
+    "check_bool",
+    "common_matrix_mistakes",
+]
+
+TRANSPOSE_MSG = (
+    "this is the transpose: did you use row vectors (EQ 7)? "
+    "(For a rotation the transpose is also the inverse: check the angle's sign.)"
+)
+NEGATION_MSG = "this is the negative of the expected answer: check the signs"
+DEG_AS_RAD_MSG = "looks like degrees passed as radians: convert with np.radians(...) first"
+RAD_AS_DEG_MSG = (
+    "looks like radians treated as degrees (converted with np.radians twice?): "
+    "the package's functions already take radians"
+)
+REVERSED_MSG = (
+    "the factors are multiplied in the reverse order: with column vectors the "
+    "rightmost matrix acts first (EQ 6)"
+)
+SIGN_MSG = "the angle has the wrong sign: check the right-hand rule"
+
+
+class Feedback:
+    """The result of a checker (no EQ: notebook plumbing).
+
+    Attributes
+    ----------
+    ok : bool
+        Whether the answer is accepted.
+    message : str
+        What is right or wrong, in plain words.
+
+    ``bool(feedback)`` is ``ok``; in a notebook it shows as a green
+    "✓ Correct" or an amber "✗ …" box; its ``repr`` is the same text without
+    HTML (that is what nbval compares).
+    """
+
+    __slots__ = ("ok", "message")
+
+    def __init__(self, ok: bool, message: str = ""):
+        self.ok = bool(ok)
+        self.message = message or ("Correct" if self.ok else "not quite")
+
+    def __bool__(self) -> bool:
+        return self.ok
+
+    def __eq__(self, other) -> bool:
+        if isinstance(other, Feedback):
+            return (self.ok, self.message) == (other.ok, other.message)
+        return NotImplemented
+
+    __hash__ = None  # mutable-looking value object; equality only
+
+    def __repr__(self) -> str:
+        return f"{'✓' if self.ok else '✗'} {self.message}"
+
+    __str__ = __repr__
+
+    def _repr_html_(self) -> str:
+        # Translucent backgrounds and inherited text colour read well on both
+        # light and dark JupyterLab themes.
+        if self.ok:
+            colour, bg, mark = "#2e7d32", "rgba(46, 160, 67, 0.15)", "✓"
+        else:
+            colour, bg, mark = "#b26a00", "rgba(255, 167, 38, 0.18)", "✗"
+        return (
+            f'<div class="gt-feedback gt-feedback-{"ok" if self.ok else "wrong"}" '
+            f'style="border-left: 4px solid {colour}; background: {bg}; color: inherit; '
+            f'padding: 0.4em 0.8em; margin: 0.3em 0; border-radius: 3px;">'
+            f'<strong style="color: {colour};">{mark}</strong> {html.escape(self.message)}</div>'
+        )
+
+
+def _describe_shape(shape: tuple[int, ...]) -> str:
+    if shape == ():
+        return "a single number"
+    if len(shape) == 1:
+        return f"a vector of length {shape[0]}"
+    if len(shape) == 2:
+        return f"a {shape[0]}x{shape[1]} matrix"
+    return f"an array of shape {shape}"
+
+
+def _as_answer(answer, expected_shape: tuple[int, ...], name: str):
+    """Convert an answer to a float array or explain why not (a Feedback)."""
+    if answer is None:
+        return Feedback(False, f"no {name} yet: the cell returned None (missing a return?)")
+    try:
+        a = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return Feedback(
+            False,
+            f"expected {_describe_shape(expected_shape)} of numbers, got "
+            f"{type(answer).__name__}",
+        )
+    if a.shape != expected_shape:
+        return Feedback(
+            False,
+            f"expected {_describe_shape(expected_shape)}, got shape {a.shape}",
+        )
+    if not np.all(np.isfinite(a)):
+        what = "NaN" if np.any(np.isnan(a)) else "infinity"
+        return Feedback(
+            False,
+            f"your {name} contains {what}: look for a division by zero or a zero-length vector",
+        )
+    return a
+
+
+def check_array(
+    answer,
+    expected,
+    *,
+    atol: float = 1e-6,
+    mistakes: Mapping[str, object] | None = None,
+    name: str = "answer",
+) -> Feedback:
+    """Compare an array answer with the expected one and name the mistake.
+
+    Checks in order: the shape, NaN/infinity, correctness (``allclose`` with
+    ``atol``); if wrong, each candidate in ``mistakes`` (the first that
+    matches gives the message), then the built-in diagnoses: the transpose
+    (row vectors, EQ 7) and the negation.
+
+    Parameters
+    ----------
+    answer : array_like
+        What the student computed.
+    expected : array_like
+        The right answer.
+    atol : float
+        Absolute tolerance per entry.
+    mistakes : dict of str -> array_like, optional
+        Message -> the array that mistake would produce, tried in order; see
+        :func:`common_matrix_mistakes`.
+    name : str
+        How to call the answer in messages.
+
+    Returns
+    -------
+    Feedback
+    """
+    expected = np.asarray(expected, dtype=float)
+    a = _as_answer(answer, expected.shape, name)
+    if isinstance(a, Feedback):
+        return a
+    if np.allclose(a, expected, rtol=0, atol=atol):
+        return Feedback(True, "Correct")
+    candidates: list[tuple[str, np.ndarray]] = []
+    for message, wrong in (mistakes or {}).items():
+        wrong = np.asarray(wrong, dtype=float)
+        if wrong.shape == expected.shape and not np.allclose(wrong, expected, rtol=0, atol=atol):
+            candidates.append((message, wrong))
+    if expected.ndim >= 2 and expected.shape[-1] == expected.shape[-2]:
+        candidates.append((TRANSPOSE_MSG, np.swapaxes(expected, -1, -2)))
+    candidates.append((NEGATION_MSG, -expected))
+    for message, wrong in candidates:
+        if np.allclose(wrong, expected, rtol=0, atol=atol):
+            continue  # this "mistake" gives the right answer here: not a diagnosis
+        if np.allclose(a, wrong, rtol=0, atol=atol):
+            return Feedback(False, message)
+    err = float(np.max(np.abs(a - expected)))
+    return Feedback(False, f"not quite: {name} differs from the expected value by up to {err:.3g}")
+
+
+def common_matrix_mistakes(build: Callable[..., object], *args, reversed_build=None) -> dict:
+    """Candidate wrong answers for a matrix built by ``build(*args)`` (for :func:`check_array`).
+
+    No EQ of its own; the candidates are the classic slips of EQ 6/7 and EQ 12–14:
+
+    - the transpose (row vectors, EQ 7);
+    - degrees passed as radians: ``build`` applied to ``np.degrees(angle)``;
+    - radians treated as degrees: ``build`` applied to ``np.radians(angle)``;
+    - the angles' signs flipped (``build(-angle)``);
+    - reversed composition order (EQ 6), "where it can": when every argument is
+      a matrix, ``build(*reversed(args))``; otherwise ``reversed_build(*args)``
+      if you pass a builder for the reversed order (e.g. ``euler_angles_matrix``
+      for ``fixed_angles_matrix``).
+
+    Parameters
+    ----------
+    build : callable
+        The function that makes the right answer, e.g. ``rotate_z``.
+    *args
+        Its arguments; numeric non-matrix arguments are taken to be angles in
+        radians.
+    reversed_build : callable, optional
+        Builds the reversed-order product from the same arguments.
+
+    Returns
+    -------
+    dict of str -> ndarray
+        Message -> wrong answer, in the order :func:`check_array` tries them.
+    """
+    right = np.asarray(build(*args), dtype=float)
+    out: dict[str, np.ndarray] = {}
+    if right.ndim >= 2:
+        out[TRANSPOSE_MSG] = np.swapaxes(right, -1, -2)
+    arrays = [np.asarray(a) for a in args]
+    all_matrices = bool(arrays) and all(a.ndim >= 2 for a in arrays)
+    angle_idx = [
+        i for i, a in enumerate(arrays)
+        if a.ndim < 2 and np.issubdtype(a.dtype, np.number)
+    ]
+    if angle_idx:
+
+        def with_angles(f):
+            new = list(args)
+            for i in angle_idx:
+                new[i] = f(np.asarray(args[i], dtype=float))
+            return np.asarray(build(*new), dtype=float)
+
+        out[DEG_AS_RAD_MSG] = with_angles(np.degrees)
+        out[RAD_AS_DEG_MSG] = with_angles(np.radians)
+        out[SIGN_MSG] = with_angles(np.negative)
+    if reversed_build is not None:
+        out[REVERSED_MSG] = np.asarray(reversed_build(*args), dtype=float)
+    elif all_matrices and len(args) > 1:
+        out[REVERSED_MSG] = np.asarray(build(*args[::-1]), dtype=float)
+    return out
+
+
+def check_quaternion(answer, expected, *, atol: float = 1e-6, mistakes=None) -> Feedback:
+    """Check a quaternion ``[s, x, y, z]``, accepting ``−q`` (EQ 28: q ≡ −q).
+
+    Diagnoses: not unit length (EQ 23), the inverse/conjugate (EQ 22: the angle's
+    sign), scalar-last order ``[x, y, z, s]`` (scipy's), plus any caller
+    ``mistakes`` (message -> quaternion; ``−mistake`` matches too).
+
+    Parameters
+    ----------
+    answer, expected : array_like, shape (4,)
+    atol : float
+    mistakes : dict of str -> array_like, optional
+
+    Returns
+    -------
+    Feedback
+        ``ok`` for ``q`` and for ``−q``; the latter with the note
+        "q and -q are the same rotation".
+    """
+    expected = np.asarray(expected, dtype=float)
+    a = _as_answer(answer, expected.shape, "quaternion")
+    if isinstance(a, Feedback):
+        return a
+
+    def same(p, q):
+        return np.allclose(p, q, rtol=0, atol=atol)
+
+    if same(a, expected):
+        return Feedback(True, "Correct")
+    if same(a, -expected):
+        return Feedback(
+            True,
+            "Correct: your quaternion is -q of the expected one, and q and -q are the "
+            "same rotation (EQ 28)",
+        )
+    candidates = [(m, np.asarray(q, dtype=float)) for m, q in (mistakes or {}).items()]
+    n = np.linalg.norm(a)
+    if n > 0 and not np.isclose(n, 1.0, atol=atol):
+        if same(a / n, expected) or same(a / n, -expected):
+            return Feedback(
+                False,
+                f"right direction, but |q| = {n:.4g}: a rotation quaternion must be "
+                "unit length; normalise it (EQ 23)",
+            )
+    conj = expected * np.array([1.0, -1.0, -1.0, -1.0])
+    candidates.append((
+        "this is the inverse (conjugate, EQ 22): check the sign of the angle or of the axis",
+        conj,
+    ))
+    candidates.append((
+        "the components look scalar-last [x, y, z, s] (scipy's order); this package puts "
+        "the scalar first: [s, x, y, z]",
+        np.roll(expected, -1),
+    ))
+    for message, wrong in candidates:
+        if wrong.shape != expected.shape:
+            continue
+        if same(wrong, expected) or same(wrong, -expected):
+            continue
+        if same(a, wrong) or same(a, -wrong):
+            return Feedback(False, message)
+    err = float(min(np.max(np.abs(a - expected)), np.max(np.abs(a + expected))))
+    return Feedback(False, f"not quite: the quaternion differs by up to {err:.3g} (even allowing -q)")
+
+
+def check_bool(answer, expected: bool, why: str = "") -> Feedback:
+    """Check a True/False answer and explain ``why`` (no EQ: predict-then-reveal prompts).
+
+    Parameters
+    ----------
+    answer : bool
+        The student's prediction. Anything other than ``True``/``False`` is
+        refused with a message (so ``"yes"`` or ``None`` is not silently true).
+    expected : bool
+    why : str
+        The explanation, shown whether the answer is right or wrong.
+
+    Returns
+    -------
+    Feedback
+    """
+    if not isinstance(answer, (bool, np.bool_)):
+        return Feedback(False, f"expected True or False, got {answer!r}")
+    tail = f": {why}" if why else ""
+    if bool(answer) == bool(expected):
+        return Feedback(True, f"Correct{tail}")
+    return Feedback(False, f"not this time, the answer is {bool(expected)}{tail}")
