@@ -30,5 +30,9 @@ test-fast: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_core.py
 
+## make student: student copies of the notebooks (solutions stubbed out) in student/
+student:
+	$(PYTHON) tools/make_student_copies.py
+
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis
