@@ -1,3 +1,536 @@
-"""Placeholder: being written."""
+"""Fixed angles and Euler angles (FIGURE 20-24, EQ 18-19), gimbal lock.
 
-__all__: list[str] = []
+Two ways of describing an orientation by three angles about ``x``, ``y``, ``z``:
+
+- **Fixed angles** ``(x, y, z)``: rotate about the *fixed global* x axis by
+  ``x`` first, then about global y by ``y``, then about global z by ``z``
+  (FIGURE 20-22)::
+
+      R = Rz(z) · Ry(y) · Rx(x)        # column vectors: the first rotation is rightmost
+
+  This is scipy's *extrinsic* sequence ``Rotation.from_euler('xyz', [x, y, z])``.
+
+- **Euler angles** ``(a, b, c)``: rotate about the *object's own, moving* axes:
+  x by ``a``, then the once-rotated y′ by ``b``, then the twice-rotated z″ by
+  ``c`` (FIGURE 24, EQ 18-19)::
+
+      R = R_z″(c) · R_y′(b) · R_x(a) = Rx(a) · Ry(b) · Rz(c)
+
+  This is scipy's *intrinsic* sequence ``Rotation.from_euler('XYZ', [a, b, c])``.
+  The identity is EQ 19: Euler angles in one order equal fixed angles in the
+  reverse order (``Rx(a)·Ry(b)·Rz(c)`` read right to left is "global z by c,
+  then global y by b, then global x by a"). :func:`eq19_check` returns every
+  side of it numerically.
+
+.. note:: **The excerpt needs care here (GUIDE §2).** EQ 18 and EQ 19 lost their
+   primes (the rotated axes y′, z″), and EQ 19's middle term has −α and −β
+   swapped: it should read ``Rx(α)Ry(β)Rz(γ)Ry(−β)Rx(−α)·Rx(α)Ry(β)``.
+   The identity it proves is true; :func:`eq19_check` shows the printed middle
+   term differs while the corrected one agrees.
+
+**Gimbal lock.** When the middle angle is ±90° the first and last rotations
+turn about the same world axis, one degree of freedom is lost, and only their
+sum (or difference) is determined by the matrix. :func:`fixed_angles_from_matrix`
+and :func:`euler_angles_from_matrix` then set the *first* angle to 0 by
+convention, put the whole remaining twist in the *last* one, and flag it with a
+:class:`GimbalLockWarning` (or a boolean array with ``return_lock=True``).
+
+All matrices here are 3×3 (the rotation block of a 4×4, EQ 12-14), all angles
+radians, and every function takes one item or a stack (leading dimensions
+broadcast).
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from ._validate import as_angles, as_rotation_matrices, as_vectors
+
+__all__ = [
+    "GimbalLockWarning",
+    "GIMBAL_LOCK_ATOL",
+    "fixed_angles_matrix",
+    "euler_angles_matrix",
+    "fixed_angles_from_matrix",
+    "euler_angles_from_matrix",
+    "eq18_check",
+    "eq19_check",
+    "interpolate_fixed_angles",
+    "nose_direction",
+    "gimbal_lock_distance",
+]
+
+#: Gimbal lock is declared when ``|cos(middle angle)|`` is below this.
+GIMBAL_LOCK_ATOL = 1e-6
+
+
+class GimbalLockWarning(UserWarning):
+    """The middle angle is ±90°: first angle set to 0, the twist put in the last.
+
+    Raised by :func:`fixed_angles_from_matrix` and
+    :func:`euler_angles_from_matrix` unless ``return_lock=True``.
+    """
+
+
+# --------------------------------------------------------------------------
+# Elementary 3×3 rotations (upper-left blocks of EQ 12-14). Private on purpose:
+# the public 4×4 versions are rotate_x/rotate_y/rotate_z in transforms.py.
+# --------------------------------------------------------------------------
+
+def _rot(angle, i: int, j: int) -> np.ndarray:
+    """Rotation by ``angle`` in the (i, j) plane, ``R[i,j] = -sin``."""
+    a = np.asarray(angle, dtype=float)
+    c, s = np.cos(a), np.sin(a)
+    R = np.zeros(a.shape + (3, 3))
+    k = 3 - i - j
+    R[..., k, k] = 1.0
+    R[..., i, i] = c
+    R[..., j, j] = c
+    R[..., i, j] = -s
+    R[..., j, i] = s
+    return R
+
+
+def _rx(angle) -> np.ndarray:
+    """3×3 rotation about x (EQ 12, upper-left block)."""
+    return _rot(angle, 1, 2)  # EQ 12
+
+
+def _ry(angle) -> np.ndarray:
+    """3×3 rotation about y (EQ 13, upper-left block): ``R[0,2] = +sin``."""
+    return _rot(angle, 2, 0)  # EQ 13
+
+
+def _rz(angle) -> np.ndarray:
+    """3×3 rotation about z (EQ 14, upper-left block)."""
+    return _rot(angle, 0, 1)  # EQ 14
+
+
+def _rodrigues(axis: np.ndarray, angle) -> np.ndarray:
+    """3×3 rotation about a *unit* ``axis`` (..., 3) by ``angle`` (...)."""
+    a = np.asarray(angle, dtype=float)[..., None, None]
+    K = np.zeros(axis.shape[:-1] + (3, 3))
+    x, y, z = axis[..., 0], axis[..., 1], axis[..., 2]
+    K[..., 0, 1], K[..., 0, 2] = -z, y
+    K[..., 1, 0], K[..., 1, 2] = z, -x
+    K[..., 2, 0], K[..., 2, 1] = -y, x
+    return np.eye(3) + np.sin(a) * K + (1.0 - np.cos(a)) * (K @ K)
+
+
+# --------------------------------------------------------------------------
+# Angles -> matrix
+# --------------------------------------------------------------------------
+
+def _angle_triple(x, y, z, names):
+    x = as_angles(x, names[0])
+    y = as_angles(y, names[1])
+    z = as_angles(z, names[2])
+    try:
+        shape = np.broadcast_shapes(x.shape, y.shape, z.shape)
+    except ValueError:
+        raise ValueError(
+            f"expected {', '.join(names)} with broadcastable shapes, got "
+            f"{x.shape}, {y.shape}, {z.shape}"
+        ) from None
+    return x, y, z, shape
+
+
+def fixed_angles_matrix(x, y, z) -> np.ndarray:
+    """Rotation matrix of the fixed angles ``(x, y, z)`` (FIGURE 20).
+
+    Rotate about the fixed global x axis by ``x``, then global y by ``y``, then
+    global z by ``z``::
+
+        R = Rz(z) · Ry(y) · Rx(x)          (EQ 12-14, FIGURE 20)
+
+    Equal to scipy's ``Rotation.from_euler('xyz', [x, y, z]).as_matrix()``
+    (lowercase = extrinsic). The entries are written in closed form from the
+    six cosines and sines, so 10⁶ triples cost one pass.
+
+    Parameters
+    ----------
+    x, y, z : array_like, shape (...)
+        Angles in radians; any broadcastable shapes.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        ``...`` is the broadcast shape of ``x, y, z``.
+
+    Examples
+    --------
+    FIGURE 21, ``(0, 90°, 0)``: the object's z axis (its "nose") points along +x.
+
+    >>> import numpy as np
+    >>> fixed_angles_matrix(0, np.pi / 2, 0).round(6)[:, 2]
+    array([1., 0., 0.])
+    """
+    x, y, z, shape = _angle_triple(x, y, z, ("x", "y", "z"))
+    cx, sx = np.cos(x), np.sin(x)
+    cy, sy = np.cos(y), np.sin(y)
+    cz, sz = np.cos(z), np.sin(z)
+    R = np.empty(shape + (3, 3))
+    sxsy = sx * sy
+    cxsy = cx * sy
+    # Rz(z) Ry(y) Rx(x), multiplied out (EQ 14 · EQ 13 · EQ 12)
+    np.multiply(cy, cz, out=R[..., 0, 0])
+    np.subtract(sxsy * cz, cx * sz, out=R[..., 0, 1])
+    np.add(cxsy * cz, sx * sz, out=R[..., 0, 2])
+    np.multiply(cy, sz, out=R[..., 1, 0])
+    np.add(sxsy * sz, cx * cz, out=R[..., 1, 1])
+    np.subtract(cxsy * sz, sx * cz, out=R[..., 1, 2])
+    np.negative(sy, out=R[..., 2, 0])
+    np.multiply(sx, cy, out=R[..., 2, 1])
+    np.multiply(cx, cy, out=R[..., 2, 2])
+    return R
+
+
+def euler_angles_matrix(a, b, c) -> np.ndarray:
+    """Rotation matrix of the Euler angles ``(a, b, c)`` about x, y′, z″ (FIGURE 24).
+
+    Rotate about the object's x axis by ``a``, then about its (moved) y′ axis by
+    ``b``, then about its (twice moved) z″ axis by ``c``. By EQ 18-19 this is::
+
+        R = R_z″(c) · R_y′(b) · R_x(a) = Rx(a) · Ry(b) · Rz(c)      (EQ 19)
+
+    i.e. **Euler angles in one order equal fixed angles in the reverse order**:
+    the same matrix is "global z by ``c``, then global y by ``b``, then global
+    x by ``a``". Equal to scipy's ``Rotation.from_euler('XYZ', [a, b, c])``
+    (uppercase = intrinsic). The excerpt's printed EQ 19 has a typo in its
+    middle term (−α and −β swapped, primes lost); see :func:`eq19_check`.
+
+    Parameters
+    ----------
+    a, b, c : array_like, shape (...)
+        Angles in radians about x, y′, z″; any broadcastable shapes.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+    """
+    a, b, c, shape = _angle_triple(a, b, c, ("a", "b", "c"))
+    ca, sa = np.cos(a), np.sin(a)
+    cb, sb = np.cos(b), np.sin(b)
+    cc, sc = np.cos(c), np.sin(c)
+    R = np.empty(shape + (3, 3))
+    sasb = sa * sb
+    casb = ca * sb
+    # Rx(a) Ry(b) Rz(c), multiplied out (EQ 12 · EQ 13 · EQ 14; EQ 19)
+    np.multiply(cb, cc, out=R[..., 0, 0])
+    np.multiply(-cb, sc, out=R[..., 0, 1])
+    R[..., 0, 2] = sb
+    np.add(sasb * cc, ca * sc, out=R[..., 1, 0])
+    np.subtract(ca * cc, sasb * sc, out=R[..., 1, 1])
+    np.multiply(-sa, cb, out=R[..., 1, 2])
+    np.subtract(sa * sc, casb * cc, out=R[..., 2, 0])
+    np.add(casb * sc, sa * cc, out=R[..., 2, 1])
+    np.multiply(ca, cb, out=R[..., 2, 2])
+    return R
+
+
+# --------------------------------------------------------------------------
+# Matrix -> angles
+# --------------------------------------------------------------------------
+
+def _fixed_from_matrix(R: np.ndarray, atol: float):
+    """(angles, locked) for R = Rz(z) Ry(y) Rx(x); R already validated."""
+    R00, R01, R02 = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
+    R10, R11, R12 = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
+    R20, R21, R22 = R[..., 2, 0], R[..., 2, 1], R[..., 2, 2]
+    # |cos y| two ways (column 0 and row 2); the larger is the safer estimate
+    cy = np.maximum(np.hypot(R00, R10), np.hypot(R21, R22))
+    locked = cy < atol
+    # Row 2 = (-sin y, sin x cos y, cos x cos y): x from its last two entries;
+    # at lock they vanish and x is set to 0 by convention.
+    x = np.where(locked, 0.0, np.arctan2(R21, R22))
+    # Middle angle in [-pi/2, pi/2] (cos y >= 0).
+    y = np.arctan2(-R20, cy)
+    # Undo Rx(x): M = R Rx(-x) = Rz(z) Ry(y), whose (0,1), (1,1) entries are
+    # (-sin z, cos z). This puts all of the remaining twist in z, so the angles
+    # reproduce R even when x is poorly determined (near lock) or forced to 0.
+    c, s = np.cos(x), np.sin(x)
+    z = np.arctan2(R02 * s - R01 * c, R11 * c - R12 * s)
+    return np.stack([x, y, z], axis=-1), locked
+
+
+def _finish(angles, locked, return_lock: bool, what: str):
+    if return_lock:
+        return angles, locked
+    n = int(np.count_nonzero(locked))
+    if n:
+        total = locked.size
+        warnings.warn(
+            f"gimbal lock in {n} of {total} matri{'x' if total == 1 else 'ces'}: "
+            f"the middle {what} angle is ±90° (|cos| < {GIMBAL_LOCK_ATOL:g}), so only "
+            f"the sum/difference of the first and last angles is defined; the first "
+            f"angle was set to 0 and the whole twist put in the last. "
+            f"Pass return_lock=True to get a boolean mask instead of this warning.",
+            GimbalLockWarning,
+            stacklevel=3,
+        )
+    return angles
+
+
+def fixed_angles_from_matrix(R, *, return_lock: bool = False, atol: float = GIMBAL_LOCK_ATOL):
+    """Fixed angles ``(x, y, z)`` with ``R = Rz(z)·Ry(y)·Rx(x)`` (FIGURE 20-22).
+
+    The way back from a rotation matrix, the inverse of
+    :func:`fixed_angles_matrix`. The middle angle ``y`` is in [−π/2, π/2],
+    ``x`` and ``z`` in [−π, π].
+
+    **Gimbal lock** (FIGURE 22): when ``|cos y| < atol`` (``y = ±90°``), x and z
+    turn about the same world axis and only ``z − x`` (``y = +90°``) or
+    ``z + x`` (``y = −90°``) is fixed by ``R``. Then ``x`` is set to 0 by
+    convention and the whole twist is put in ``z``, so the returned angles
+    still reproduce ``R`` (to rounding when ``y`` is exactly ±90°; to about
+    ``atol`` just inside the tolerance band), and the lock is flagged.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices (orthonormal, det +1). Pass ``M[..., :3, :3]`` for a
+        4×4.
+    return_lock : bool, optional
+        If True, return ``(angles, locked)`` and do not warn.
+    atol : float, optional
+        Gimbal lock is declared when ``|cos y| < atol`` (default
+        ``GIMBAL_LOCK_ATOL = 1e-6``).
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3)
+        ``[x, y, z]`` in radians.
+    locked : ndarray of bool, shape (...)
+        Only with ``return_lock=True``: True where the matrix is in gimbal lock.
+
+    Warns
+    -----
+    GimbalLockWarning
+        If any matrix is in gimbal lock and ``return_lock`` is False.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a stack of 3×3 rotation matrices.
+    """
+    R = as_rotation_matrices(R, "R")
+    angles, locked = _fixed_from_matrix(R, atol)
+    return _finish(angles, locked, return_lock, "fixed")
+
+
+def euler_angles_from_matrix(R, *, return_lock: bool = False, atol: float = GIMBAL_LOCK_ATOL):
+    """Euler angles ``(a, b, c)`` with ``R = Rx(a)·Ry(b)·Rz(c)`` (FIGURE 24, EQ 19).
+
+    The inverse of :func:`euler_angles_matrix`. Since
+    ``Rx(a)Ry(b)Rz(c) = (Rz(−c)Ry(−b)Rx(−a))ᵀ``, these are minus the fixed
+    angles of ``Rᵀ``. The middle angle ``b`` is in [−π/2, π/2], ``a`` and ``c``
+    in [−π, π].
+
+    **Gimbal lock**: when ``|cos b| < atol`` (``b = ±90°``) the first rotation
+    (about x) and the last (about z″) turn about the same axis. Then ``a`` is
+    set to 0 by convention and the whole twist is put in ``c``, so the angles
+    still reproduce ``R``, and the lock is flagged.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    return_lock : bool, optional
+        If True, return ``(angles, locked)`` and do not warn.
+    atol : float, optional
+        Gimbal-lock tolerance on ``|cos b|`` (default 1e-6).
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3)
+        ``[a, b, c]`` in radians.
+    locked : ndarray of bool, shape (...)
+        Only with ``return_lock=True``.
+
+    Warns
+    -----
+    GimbalLockWarning
+        If any matrix is in gimbal lock and ``return_lock`` is False.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a stack of 3×3 rotation matrices.
+    """
+    R = as_rotation_matrices(R, "R")
+    angles, locked = _fixed_from_matrix(np.swapaxes(R, -1, -2), atol)
+    angles = -angles
+    angles[..., 0] += 0.0  # turn -0.0 (the lock convention) into 0.0
+    return _finish(angles, locked, return_lock, "Euler")
+
+
+# --------------------------------------------------------------------------
+# EQ 18 / EQ 19, numerically
+# --------------------------------------------------------------------------
+
+def eq18_check(alpha, beta) -> dict:
+    """Both sides of EQ 18 with the primes restored.
+
+    ``R_y′(β) · R_x(α) = Rx(α) · Ry(β)``: rotating about the object's moved y′
+    axis after the x rotation equals the fixed-axis product in the opposite
+    order. ``R_y′(β)`` is built as a genuine rotation about the moved axis
+    ``y′ = Rx(α) ŷ`` (Rodrigues), and also by conjugation
+    ``Rx(α) Ry(β) Rx(−α)``.
+
+    Parameters
+    ----------
+    alpha, beta : array_like, shape (...)
+        Radians.
+
+    Returns
+    -------
+    dict of ndarray, each shape (..., 3, 3)
+        ``"lhs"``: ``R_y′(β) R_x(α)`` about the moved axis;
+        ``"middle"``: ``Rx(α) Ry(β) Rx(−α) · Rx(α)``;
+        ``"rhs"``: ``Rx(α) Ry(β)``.
+    """
+    alpha = as_angles(alpha, "alpha")
+    beta = as_angles(beta, "beta")
+    Rx = _rx(alpha)
+    y1 = Rx[..., :, 1]  # y' = Rx(alpha) y
+    lhs = _rodrigues(y1, beta) @ Rx
+    middle = Rx @ _ry(beta) @ _rx(-alpha) @ Rx
+    rhs = Rx @ _ry(beta)
+    return {"lhs": lhs, "middle": middle, "rhs": rhs}
+
+
+def eq19_check(alpha, beta, gamma) -> dict:
+    """Every side of EQ 19 (Euler x, y′, z″ = fixed z, y, x), numerically.
+
+    EQ 19 with the primes restored reads::
+
+        R_z″(γ) R_y′(β) R_x(α)
+          = Rx(α)Ry(β)Rz(γ)Ry(−β)Rx(−α) · Rx(α)Ry(β)      (corrected middle)
+          = Rx(α) Ry(β) Rz(γ)
+
+    The excerpt prints the middle term as ``Rx(α)Ry(β)Rz(γ)Ry(−α)Rx(−β)Ry(β)Rx(α)``
+    (−α and −β swapped): that product is *not* equal to the others in
+    general; it is returned too so a notebook can show the difference.
+
+    Parameters
+    ----------
+    alpha, beta, gamma : array_like, shape (...)
+        Radians.
+
+    Returns
+    -------
+    dict of ndarray, each shape (..., 3, 3)
+        ``"lhs"``: rotations about the object's moving axes, each a genuine
+        rotation about the moved axis (``y′ = Rx(α)ŷ``, ``z″ = R_y′(β)R_x(α)ẑ``),
+        composed ``R_z″(γ) R_y′(β) R_x(α)``;
+        ``"middle"``: the corrected middle term;
+        ``"middle_as_printed"``: the excerpt's middle term, typo included;
+        ``"rhs"``: ``Rx(α) Ry(β) Rz(γ)``, i.e. fixed angles in the reverse
+        order: global z by γ first, then global y by β, then global x by α;
+        ``"euler"``: :func:`euler_angles_matrix` ``(α, β, γ)`` (closed form).
+    """
+    alpha = as_angles(alpha, "alpha")
+    beta = as_angles(beta, "beta")
+    gamma = as_angles(gamma, "gamma")
+    Rx, Ry, Rz = _rx(alpha), _ry(beta), _rz(gamma)
+    Rxm, Rym = _rx(-alpha), _ry(-beta)
+    # Moving axes: x, then y' = Rx y, then z'' = (R_y' Rx) z
+    R1 = Rx
+    R2 = _rodrigues(R1[..., :, 1], beta) @ R1
+    lhs = _rodrigues(R2[..., :, 2], gamma) @ R2
+    middle = Rx @ Ry @ Rz @ Rym @ Rxm @ Rx @ Ry
+    printed = Rx @ Ry @ Rz @ _ry(-alpha) @ _rx(-beta) @ Ry @ Rx
+    # Fixed angles in the reverse order: apply Rz, then Ry, then Rx (all global)
+    rhs = Rx @ (Ry @ Rz)
+    return {
+        "lhs": lhs,
+        "middle": middle,
+        "middle_as_printed": printed,
+        "rhs": rhs,
+        "euler": euler_angles_matrix(alpha, beta, gamma),
+    }
+
+
+# --------------------------------------------------------------------------
+# FIGURE 23: interpolating fixed angles, and where the nose points
+# --------------------------------------------------------------------------
+
+def interpolate_fixed_angles(angles1, angles2, t) -> np.ndarray:
+    """Linear interpolation of fixed angles, component by component (FIGURE 23).
+
+    ``angles(t) = (1 − t)·angles1 + t·angles2``. This is what FIGURE 23 warns
+    about: fixed angles ``(0, 90°, 0)`` and ``(90°, 45°, 90°)`` both point the
+    nose (object +z) along world +x, yet the interpolated orientations swing
+    the nose away from +x (about 16° at ``t = 0.5``); a single rotation about
+    one axis (axis-angle, slerp) keeps it fixed. Convert with
+    :func:`fixed_angles_matrix` and look with :func:`nose_direction`.
+
+    Parameters
+    ----------
+    angles1, angles2 : array_like, shape (..., 3)
+        Fixed angles ``[x, y, z]`` in radians (broadcast together).
+    t : array_like, shape (T...)
+        Interpolation parameters (0 gives ``angles1``, 1 gives ``angles2``).
+
+    Returns
+    -------
+    angles : ndarray, shape (T..., ..., 3)
+        ``t``'s shape leading, then the broadcast shape of the angles.
+    """
+    a1 = as_vectors(angles1, "angles1")
+    a2 = as_vectors(angles2, "angles2")
+    t = as_angles(t, "t")
+    try:
+        shape = np.broadcast_shapes(a1.shape, a2.shape)
+    except ValueError:
+        raise ValueError(
+            f"expected angles1 and angles2 with broadcastable shapes (..., 3), got "
+            f"{a1.shape} and {a2.shape}"
+        ) from None
+    tt = t.reshape(t.shape + (1,) * len(shape))
+    return (1.0 - tt) * a1 + tt * a2  # FIGURE 23: linear in each angle
+
+
+def nose_direction(R) -> np.ndarray:
+    """Where the object's nose (its local +z axis) points: ``R @ (0, 0, 1)``.
+
+    That is the third column of ``R`` (FIGURE 21-23 draw the object with its
+    nose along +z).
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+
+    Returns
+    -------
+    nose : ndarray, shape (..., 3)
+        Unit vectors in world coordinates.
+    """
+    R = as_rotation_matrices(R, "R")
+    return R[..., :, 2].copy()
+
+
+def gimbal_lock_distance(angles) -> np.ndarray:
+    """How far the middle angle is from gimbal lock (±90°), in radians.
+
+    For fixed angles ``[x, y, z]`` or Euler angles ``[a, b, c]`` alike, gimbal
+    lock happens when the middle angle is ±90° (modulo 180°). Returns the
+    distance from the middle angle to the nearest of those, in [0, π/2]:
+    0 means locked, π/2 means as far from lock as possible.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        Radians.
+
+    Returns
+    -------
+    distance : ndarray, shape (...)
+        Radians (``np.degrees`` for a widget label).
+    """
+    a = as_vectors(angles, "angles")
+    u = np.mod(a[..., 1] - np.pi / 2, np.pi)
+    return np.minimum(u, np.pi - u)
