@@ -1,0 +1,143 @@
+"""Fixtures for the browser test: Chromium (Debian's, via Playwright) and JupyterLab servers.
+
+Two server modes, each started once per session:
+
+- ``local``: JupyterLab at ``/`` as ``make lab`` serves it on a laptop;
+- ``hub``:   JupyterLab under ``/user/student/`` as JupyterHub serves it, and the page may
+  reach nothing but the Jupyter server itself (Playwright request routing aborts every
+  other host/port, websockets included), so a view that needs another port fails.
+
+A missing Chromium or Playwright skips the tests with the reason printed, unless
+``GT_REQUIRE_BROWSER=1`` (set by ``.ci/run``): then it is a failure.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import gt_browser as gb  # noqa: E402
+
+MODES = {"local": "/", "hub": "/user/student/"}
+
+
+def _unavailable() -> str | None:
+    if not (os.path.isfile(gb.CHROMIUM) and os.access(gb.CHROMIUM, os.X_OK)):
+        return f"Chromium not found at {gb.CHROMIUM} (apt-get install chromium)"
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError as exc:  # pragma: no cover - depends on the machine
+        return f"playwright is not importable ({exc}); pip install -e '.[test]'"
+    return None
+
+
+def require_browser() -> None:
+    reason = _unavailable()
+    if reason is None:
+        return
+    if os.environ.get("GT_REQUIRE_BROWSER") == "1":
+        pytest.fail(f"browser required (GT_REQUIRE_BROWSER=1) but {reason}", pytrace=False)
+    print(f"\nskipping browser tests: {reason}", file=sys.stderr)
+    pytest.skip(f"browser tests skipped: {reason}")
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    require_browser()
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=gb.CHROMIUM, headless=True, args=gb.CHROMIUM_ARGS, timeout=60_000
+        )
+        try:
+            yield browser
+        finally:
+            browser.close()
+
+
+@pytest.fixture(scope="session", params=list(MODES))
+def lab(request, chromium, tmp_path_factory):
+    """A running JupyterLab (one per mode) serving a temporary copy of ``notebooks/``."""
+    mode = request.param
+    base = tmp_path_factory.mktemp(f"lab-{mode}")
+    root = gb.copy_notebooks(base / "notebooks")
+    if not gb.notebook_paths() or os.environ.get("GT_BROWSER_DEMO") == "1":
+        gb.make_demo_notebook(root / gb.DEMO_NAME)
+    server = gb.JupyterLab(root=root, state=base / "state", base_url=MODES[mode])
+    server.mode = mode
+    server.start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.fixture
+def lab_page(lab, chromium):
+    """A fresh browser context + page for one notebook, with request routing installed."""
+    context = chromium.new_context(viewport={"width": 1280, "height": 960},
+                                   device_scale_factor=1, service_workers="block")
+    context.set_default_timeout(30_000)
+    jupyter = f"127.0.0.1:{lab.port}"
+    log = {"blocked": [], "console_errors": [], "page_errors": []}
+
+    def allowed(url: str) -> bool:
+        parts = urlsplit(url)
+        if parts.scheme in ("data", "blob", "about", "chrome-extension"):
+            return True
+        if lab.mode == "hub":
+            return parts.netloc == jupyter  # the hub user's browser reaches only this
+        return parts.hostname in ("127.0.0.1", "localhost")  # a laptop: loopback only
+
+    def on_route(route):
+        if allowed(route.request.url):
+            route.continue_()
+        else:
+            log["blocked"].append(route.request.url)
+            route.abort("blockedbyclient")
+
+    def on_ws(ws):
+        log["blocked"].append(ws.url)
+        ws.close()
+
+    context.route("**/*", on_route)
+    context.route_web_socket(lambda url: not allowed(url), on_ws)
+    page = context.new_page()
+    page.on("console", lambda m: m.type == "error" and log["console_errors"].append(m.text))
+    page.on("pageerror", lambda e: log["page_errors"].append(str(e)))
+    page.gt_log = log
+    try:
+        yield page
+    finally:
+        try:
+            page.evaluate(gb.JS_SHUTDOWN)
+        except Exception:
+            pass
+        context.close()
+        lab.shutdown_kernels()
+
+
+def pytest_terminal_summary(terminalreporter):
+    if not gb.RESULTS:
+        return
+    tr = terminalreporter
+    tr.section("browser test: JupyterLab in headless Chromium")
+    for r in gb.RESULTS:
+        lat = r.get("latency_ms") or []
+        px = r.get("pixel_ms") or []
+        lat_s = (f"keypress->new frame loaded median {sorted(lat)[len(lat) // 2]:.0f} ms, "
+                 f"max {max(lat):.0f} ms (n={len(lat)})") if lat else "no latency measured"
+        px_s = (f"; ->changed screenshot median {sorted(px)[len(px) // 2]:.0f} ms, max "
+                f"{max(px):.0f} ms") if px else ""
+        tr.write_line(f"{r['mode']:5s} {r['notebook']}: {r.get('status', '?')}; run-all "
+                      f"{r.get('run_s', float('nan')):.1f} s; {lat_s}{px_s} (target <= 250 ms)")
+        for key in ("blocked", "console_errors", "page_errors"):
+            if r.get(key):
+                tr.write_line(f"      {key}: {r[key][:5]}")

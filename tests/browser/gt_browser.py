@@ -1,0 +1,507 @@
+"""Helpers for the browser test: a throw-away JupyterLab server, page scripts, pixel checks.
+
+Nothing here imports Playwright at module level, so this file can be imported (and the
+tests collected) on a machine without the browser stack; the fixtures in ``conftest.py``
+decide whether to skip or fail.
+
+The DOM contract the notebooks follow (see issue 3 and ``notebooks/00_start_here.ipynb``):
+
+- the live 3D view is an ``ipywidgets.Image`` with CSS class ``gt-view3d``;
+- each notebook's main slider is an ipywidgets ``IntSlider``/``FloatSlider`` with CSS
+  class ``gt-main-slider``; in ipywidgets 8 its handle is ``.gt-main-slider .noUi-handle``
+  (a noUiSlider handle: ``role="slider"``, focusable, arrow keys move it one step).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+NOTEBOOKS = REPO / "notebooks"
+SCREENSHOTS = REPO / "tests" / "screenshots"
+VENV_PYTHON = REPO / ".venv" / "bin" / "python"
+
+VIEW_SELECTOR = ".gt-view3d"
+SLIDER_SELECTOR = ".gt-main-slider"
+HANDLE_SELECTOR = ".gt-main-slider .noUi-handle"
+
+DEMO_NAME = "_gt_browser_demo.ipynb"  # the harness' own notebook (see make_demo_notebook)
+RESULTS: list[dict] = []  # filled by the tests, printed by conftest's terminal summary
+
+CHROMIUM = os.environ.get("GT_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-gpu",
+    "--disable-default-apps",
+    "--disable-extensions",
+    "--mute-audio",
+]
+
+# Environment variables that belong to the pytest process and must not reach the
+# kernels: MPLBACKEND=Agg would stop ipykernel choosing its inline backend, and the
+# off-screen flag would make the kernel look like nbval/CI rather than a user's lab.
+_STRIP_ENV = ("MPLBACKEND", "PYVISTA_OFF_SCREEN", "JUPYTER_TOKEN", "JPY_SESSION_NAME")
+
+
+def python_exe() -> str:
+    return str(VENV_PYTHON if VENV_PYTHON.exists() else Path(sys.executable))
+
+
+def notebook_paths() -> list[Path]:
+    """Every committed notebook, in name order (the test parametrizes over this)."""
+    return sorted(NOTEBOOKS.glob("*.ipynb"))
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class JupyterLab:
+    """A JupyterLab server on 127.0.0.1 with a random token, isolated from the user's config.
+
+    ``root`` is served as the root dir (the caller passes a temporary copy of
+    ``notebooks/``); ``base_url`` is ``/`` for the laptop case and ``/user/student/`` for
+    the JupyterHub case. Config, data, runtime, settings and workspace dirs all live in
+    ``state`` so nothing the user configured leaks in and nothing is left behind.
+    """
+
+    def __init__(self, root: Path, state: Path, base_url: str = "/") -> None:
+        if not base_url.startswith("/") or not base_url.endswith("/"):
+            raise ValueError(f"base_url must start and end with '/', got {base_url!r}")
+        self.root = Path(root)
+        self.state = Path(state)
+        self.base_url = base_url
+        self.token = secrets.token_hex(24)
+        self.port = 0
+        self.proc: subprocess.Popen | None = None
+        self.log_path = self.state / "jupyterlab.log"
+
+    # -- urls -----------------------------------------------------------------------
+    @property
+    def origin(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def url(self, path: str = "", **query: str) -> str:
+        q = "&".join(f"{k}={v}" if v != "" else k for k, v in query.items())
+        return f"{self.origin}{self.base_url}{path}" + (f"?{q}" if q else "")
+
+    def api(self, path: str, method: str = "GET", timeout: float = 5.0):
+        req = urllib.request.Request(
+            self.url(f"api/{path}"), method=method,
+            headers={"Authorization": f"token {self.token}"},
+        )
+        with urllib.request.urlopen(req, timeout=timeout) as r:
+            body = r.read()
+        return json.loads(body) if body else None
+
+    # -- set-up ---------------------------------------------------------------------
+    def _write_config(self) -> dict:
+        cfg_dir = self.state / "config"
+        for sub in ("config", "data", "runtime", "settings", "workspaces", "ipython"):
+            (self.state / sub).mkdir(parents=True, exist_ok=True)
+        config = {
+            "ServerApp": {
+                "ip": "127.0.0.1",
+                "port": self.port,
+                "port_retries": 0,
+                "open_browser": False,
+                "root_dir": str(self.root),
+                "base_url": self.base_url,
+                "allow_remote_access": False,
+                "terminals_enabled": False,
+                "log_level": "WARN",
+                # containers and CI often run as root; the server still binds loopback only
+                "allow_root": hasattr(os, "geteuid") and os.geteuid() == 0,
+            },
+            "IdentityProvider": {"token": self.token},
+            "LabApp": {
+                # lets page scripts call window.jupyterapp.commands.execute(...)
+                "expose_app_in_browser": True,
+                # no network: no news feed, no update check, no PyPI extension listing
+                "news_url": None,
+                "check_for_updates_class": "jupyterlab.NeverCheckForUpdate",
+                "extension_manager": "readonly",
+                "workspaces_dir": str(self.state / "workspaces"),
+                "user_settings_dir": str(self.state / "settings"),
+            },
+            "LabServerApp": {"workspaces_dir": str(self.state / "workspaces")},
+        }
+        for name in ("jupyter_server_config.json", "jupyter_lab_config.json"):
+            p = cfg_dir / name
+            p.write_text(json.dumps(config, indent=1))
+            p.chmod(0o600)  # the token is in it
+        # User settings: never fetch news, never check for updates, no toasts.
+        notif = self.state / "settings" / "@jupyterlab" / "apputils-extension"
+        notif.mkdir(parents=True, exist_ok=True)
+        (notif / "notification.jupyterlab-settings").write_text(
+            json.dumps({"fetchNews": "false", "checkForUpdates": False})
+        )
+        env = {k: v for k, v in os.environ.items()
+               if k not in _STRIP_ENV and not k.startswith("PYTEST_")}
+        env.update(
+            JUPYTER_CONFIG_DIR=str(cfg_dir),
+            JUPYTER_DATA_DIR=str(self.state / "data"),
+            JUPYTER_RUNTIME_DIR=str(self.state / "runtime"),
+            JUPYTERLAB_SETTINGS_DIR=str(self.state / "settings"),
+            JUPYTERLAB_WORKSPACES_DIR=str(self.state / "workspaces"),
+            IPYTHONDIR=str(self.state / "ipython"),
+            JUPYTER_PLATFORM_DIRS="1",
+            # Kernels inherit this: VTK renders off screen through EGL, no X server.
+            VTK_DEFAULT_OPENGL_WINDOW="vtkEGLRenderWindow",
+            PYTHONUNBUFFERED="1",
+            NO_PROXY="127.0.0.1,localhost",
+        )
+        env.pop("DISPLAY", None)
+        return env
+
+    def start(self, timeout: float = 60.0, attempts: int = 3) -> "JupyterLab":
+        last = ""
+        for _ in range(attempts):
+            self.port = free_port()
+            env = self._write_config()
+            log = open(self.log_path, "ab")
+            self.proc = subprocess.Popen(
+                [python_exe(), "-m", "jupyter", "lab", "--no-browser"],
+                cwd=self.root, env=env, stdout=log, stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL, start_new_session=True,
+            )
+            log.close()
+            deadline = time.monotonic() + timeout
+            while time.monotonic() < deadline:
+                if self.proc.poll() is not None:
+                    break
+                try:
+                    self.api("status", timeout=2.0)
+                    return self
+                except (urllib.error.URLError, ConnectionError, OSError):
+                    time.sleep(0.25)  # a server is not something one can wait_for
+            last = self.log_tail()
+            self.stop()
+        raise RuntimeError(f"JupyterLab did not answer on {self.origin}:\n{last}")
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            lines = self.log_path.read_text(errors="replace").splitlines()
+        except OSError:
+            return ""
+        return "\n".join(lines[-n:]).replace(self.token, "<token>")
+
+    def shutdown_kernels(self) -> None:
+        try:
+            for k in self.api("kernels"):
+                self.api(f"kernels/{k['id']}", method="DELETE", timeout=10.0)
+        except Exception:
+            pass
+
+    def stop(self, timeout: float = 20.0) -> None:
+        if self.proc is None:
+            return
+        if self.proc.poll() is None:
+            self.shutdown_kernels()
+            try:
+                self.api("shutdown", method="POST", timeout=5.0)
+            except Exception:
+                self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(5)
+        self.proc = None
+
+
+def copy_notebooks(dest: Path, extra: list[Path] | None = None) -> Path:
+    """A temporary copy of ``notebooks/`` (running cells must never touch the committed ones)."""
+    if NOTEBOOKS.is_dir():
+        shutil.copytree(NOTEBOOKS, dest, ignore=shutil.ignore_patterns(
+            ".ipynb_checkpoints", "__pycache__"), dirs_exist_ok=True)
+    dest.mkdir(parents=True, exist_ok=True)
+    for p in extra or []:
+        shutil.copy2(p, dest / p.name)
+    return dest
+
+
+# -- the harness' own demo notebook --------------------------------------------------------
+_DEMO_CELLS = [
+    "# Browser-test demo: a cone turned by a slider",
+    """\
+# Set up: VTK renders off screen through EGL, before pyvista is imported
+import os
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+import asyncio, io
+import numpy as np
+import pyvista as pv
+import ipywidgets as widgets
+from PIL import Image as PILImage""",
+    """\
+# Build the scene once; the slider only changes the actor's matrix
+plotter = pv.Plotter(off_screen=True, window_size=(400, 300))
+plotter.set_background("white")
+actor = plotter.add_mesh(pv.Cone(direction=(1, 0, 0), height=2, radius=0.6, resolution=24),
+                         color="tomato", name="cone")
+plotter.add_mesh(pv.Cube(center=(0, 0, -1.2), x_length=3, y_length=3, z_length=0.1),
+                 color="lightsteelblue", name="floor")
+plotter.camera_position = [(4, 3, 3), (0, 0, 0), (0, 0, 1)]
+
+def frame_png():
+    plotter.render()
+    buf = io.BytesIO()
+    PILImage.fromarray(plotter.screenshot(return_img=True)).save(buf, format="png")
+    return buf.getvalue()""",
+    """\
+# Wire it: slider messages arrive on a kernel subshell thread; render on the main loop
+slider = widgets.IntSlider(value=0, min=-180, max=180, step=10, description="yaw (deg)")
+slider.add_class("gt-main-slider")
+view = widgets.Image(value=frame_png(), format="png", width=400, height=300)
+view.add_class("gt-view3d")
+loop = asyncio.get_event_loop()
+pending = {}
+
+def redraw():
+    deg = pending.pop("deg")
+    c, s = np.cos(np.radians(deg)), np.sin(np.radians(deg))
+    actor.user_matrix = np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    view.value = frame_png()
+
+def on_value(change):
+    first = "deg" not in pending
+    pending["deg"] = change["new"]  # coalesce values that pile up during a drag
+    if first:
+        loop.call_soon_threadsafe(redraw)
+
+slider.observe(on_value, "value")
+widgets.VBox([slider, view])""",
+]
+
+
+def make_demo_notebook(path: Path) -> Path:
+    """Write a tiny notebook that follows the DOM contract (used to test the harness)."""
+    cells = []
+    for i, src in enumerate(_DEMO_CELLS):
+        kind = "markdown" if src.startswith("#") and i == 0 else "code"
+        cell = {"cell_type": kind, "metadata": {}, "source": src.splitlines(True), "id": f"c{i}"}
+        if kind == "code":
+            cell.update(execution_count=None, outputs=[])
+        cells.append(cell)
+    nb = {
+        "cells": cells,
+        "metadata": {
+            "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python",
+                           "name": "python3"},
+            "language_info": {"name": "python"},
+        },
+        "nbformat": 4, "nbformat_minor": 5,
+    }
+    path.write_text(json.dumps(nb, indent=1))
+    return path
+
+
+# -- pixels ---------------------------------------------------------------------------------
+def load_rgb(png: bytes):
+    import numpy as np
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+
+
+def frame_stats(png: bytes) -> dict:
+    """How much is in a frame: grey-level std and the number of distinct colours."""
+    import numpy as np
+
+    a = load_rgb(png)
+    grey = a.mean(axis=2)
+    colours = np.unique(a.reshape(-1, 3), axis=0).shape[0]
+    return {"shape": a.shape[:2], "std": float(grey.std()), "colours": int(colours),
+            "mean": float(grey.mean())}
+
+
+def frame_diff(a: bytes, b: bytes) -> dict:
+    """Fraction of pixels that changed (any channel by more than 8 levels) and mean |diff|."""
+    import numpy as np
+
+    x, y = load_rgb(a), load_rgb(b)
+    if x.shape != y.shape:
+        return {"changed": 1.0, "mean_abs": float("inf"), "same_shape": False}
+    d = np.abs(x - y)
+    return {"changed": float((d.max(axis=2) > 8).mean()), "mean_abs": float(d.mean()),
+            "same_shape": True}
+
+
+# -- page scripts ---------------------------------------------------------------------------
+# Open a notebook in the running lab, remember its panel, and hook the kernel's iopub
+# channel so that errors raised anywhere (cells, widget callbacks after a slider move,
+# background tasks) are collected, not only those rendered in a cell.
+JS_OPEN = """
+async (path) => {
+  const app = window.jupyterapp;
+  await app.started; await app.restored;
+  const panel = await app.commands.execute('docmanager:open', {path, factory: 'Notebook'});
+  window.__gt = {panel, errors: [], stderr: [], runDone: false, runResult: null};
+  await panel.context.ready;
+  panel.sessionContext.iopubMessage.connect((_, msg) => {
+    const t = msg.header.msg_type, c = msg.content;
+    if (t === 'error') window.__gt.errors.push(`${c.ename}: ${c.evalue}\\n` + (c.traceback || []).join('\\n'));
+    if (t === 'stream' && c.name === 'stderr') {
+      window.__gt.stderr.push(c.text);
+      if (c.text.includes('Traceback')) window.__gt.errors.push(c.text);
+    }
+  });
+  app.shell.activateById(panel.id);
+  return panel.id;
+}
+"""
+
+JS_KERNEL_IDLE = """
+() => {
+  const s = window.__gt && window.__gt.panel.sessionContext;
+  const k = s && s.session && s.session.kernel;
+  return !!(k && k.status === 'idle' && s.isReady);
+}
+"""
+
+JS_DIALOG = "() => !!document.querySelector('.jp-Dialog')"
+
+JS_RUN_ALL = """
+async () => {
+  const app = window.jupyterapp, g = window.__gt;
+  app.shell.activateById(g.panel.id);
+  await app.commands.execute('notebook:clear-all-cell-outputs');
+  g.runDone = false;
+  app.commands.execute('notebook:run-all-cells').then(
+    (ok) => { g.runResult = ok; g.runDone = true; },
+    (err) => { g.runResult = String(err); g.runDone = true; g.errors.push('run-all failed: ' + err); });
+}
+"""
+
+# Done when run-all resolved, every non-empty code cell has an execution count, no
+# prompt shows [*] and the kernel is idle -- or as soon as an error arrived.
+JS_RUN_FINISHED = """
+() => {
+  const g = window.__gt;
+  if (g.errors.length) return true;
+  const s = g.panel.sessionContext, k = s.session && s.session.kernel;
+  if (!g.runDone || !k || k.status !== 'idle') return false;
+  for (const cell of g.panel.content.widgets) {
+    const m = cell.model;
+    if (m.type !== 'code' || !m.sharedModel.getSource().trim()) continue;
+    if (m.executionCount === null || m.executionCount === undefined) return false;
+  }
+  return ![...g.panel.node.querySelectorAll('.jp-InputPrompt')].some(e => e.textContent.includes('*'));
+}
+"""
+
+# Everything the page says went wrong, from the model and from the DOM.
+JS_PROBLEMS = """
+() => {
+  const g = window.__gt, out = [...g.errors];
+  let cellsRun = 0, codeCells = 0;
+  g.panel.content.widgets.forEach((cell, i) => {
+    const m = cell.model;
+    if (m.type !== 'code') return;
+    codeCells += 1;
+    if (m.executionCount !== null) cellsRun += 1;
+    for (const o of m.outputs.toJSON()) {
+      if (o.output_type === 'error') out.push(`cell ${i}: ${o.ename}: ${o.evalue}`);
+      if (o.output_type === 'stream' && o.name === 'stderr' && String(o.text).includes('Traceback'))
+        out.push(`cell ${i}: traceback on stderr`);
+    }
+  });
+  const node = g.panel.node;
+  node.querySelectorAll('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')
+    .forEach(e => { if (e.textContent.includes('Traceback')) out.push('DOM stderr: ' + e.textContent.slice(0, 400)); });
+  node.querySelectorAll('.jp-OutputArea-output').forEach(e => {
+    const t = e.textContent;
+    if (t.includes('Error displaying widget')) out.push('DOM: ' + t.slice(0, 200));
+  });
+  if (document.body.innerText.includes('Traceback (most recent call last)') &&
+      !out.some(s => s.includes('Traceback')))
+    out.push('page text contains a traceback');
+  return {problems: out, cellsRun, codeCells, stderr: g.stderr.join('').slice(0, 2000)};
+}
+"""
+
+JS_WIDGETS = """
+() => {
+  const node = window.__gt.panel.node;
+  const views = [...node.querySelectorAll('%(view)s')].map(e => e.tagName === 'IMG' ? e : e.querySelector('img'));
+  return {
+    widgets: node.querySelectorAll('.jp-OutputArea-output .jupyter-widgets').length,
+    sliders: node.querySelectorAll('%(slider)s').length,
+    handles: node.querySelectorAll('%(handle)s').length,
+    views: views.length,
+    viewsReady: views.filter(v => v && v.getAttribute('src') && v.complete && v.naturalWidth > 0).length,
+  };
+}
+""" % {"view": VIEW_SELECTOR, "slider": SLIDER_SELECTOR, "handle": HANDLE_SELECTOR}
+
+JS_VIEWS_READY = """
+() => {
+  const imgs = [...window.__gt.panel.node.querySelectorAll('%s')]
+    .map(e => e.tagName === 'IMG' ? e : e.querySelector('img')).filter(Boolean);
+  return imgs.length > 0 && imgs.every(v => v.getAttribute('src') && v.complete && v.naturalWidth > 0);
+}
+""" % VIEW_SELECTOR
+
+# Arm a latency probe: time of the keydown on the handle, of the first src change of any
+# view, and of that new image's load (decoded, about to be painted).
+JS_ARM_PROBE = """
+() => {
+  const node = window.__gt.panel.node;
+  const handle = node.querySelector('%(handle)s');
+  const imgs = [...node.querySelectorAll('%(view)s')]
+    .map(e => e.tagName === 'IMG' ? e : e.querySelector('img')).filter(Boolean);
+  const p = {key: null, src: null, load: null, view: null, value: handle.getAttribute('aria-valuenow')};
+  if (window.__gtProbe && window.__gtProbe.cleanup) window.__gtProbe.cleanup();
+  const onKey = () => { if (p.key === null) p.key = performance.now(); };
+  handle.addEventListener('keydown', onKey, true);
+  const obs = imgs.map((img, i) => {
+    const onLoad = () => { if (p.src !== null && p.load === null) p.load = performance.now(); };
+    img.addEventListener('load', onLoad);
+    const mo = new MutationObserver(() => {
+      if (p.key !== null && p.src === null) { p.src = performance.now(); p.view = i; }
+    });
+    mo.observe(img, {attributes: true, attributeFilter: ['src']});
+    return () => { mo.disconnect(); img.removeEventListener('load', onLoad); };
+  });
+  p.cleanup = () => { handle.removeEventListener('keydown', onKey, true); obs.forEach(f => f()); };
+  window.__gtProbe = p;
+  return {value: p.value, min: handle.getAttribute('aria-valuemin'), max: handle.getAttribute('aria-valuemax')};
+}
+""" % {"handle": HANDLE_SELECTOR, "view": VIEW_SELECTOR}
+
+JS_PROBE_DONE = "() => window.__gtProbe && window.__gtProbe.load !== null"
+
+JS_PROBE_RESULT = """
+() => {
+  const p = window.__gtProbe;
+  const h = window.__gt.panel.node.querySelector('%s');
+  return {key: p.key, src: p.src, load: p.load, view: p.view, before: p.value,
+          after: h.getAttribute('aria-valuenow')};
+}
+""" % HANDLE_SELECTOR
+
+JS_SHUTDOWN = """
+async () => {
+  const g = window.__gt;
+  if (!g) return;
+  try { await g.panel.sessionContext.shutdown(); } catch (e) {}
+}
+"""
