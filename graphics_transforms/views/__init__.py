@@ -1,0 +1,125 @@
+"""Views layer: live 3D scenes, widgets and plots for the notebooks.
+
+Imported lazily (``from graphics_transforms import views``); the core never
+imports it. Importing this package is cheap: pyvista, ipywidgets and
+matplotlib are loaded only when a name that needs them is first used, so
+:func:`setup` can configure VTK *before* pyvista is imported.
+
+Quick start (the first cells of every notebook)
+-----------------------------------------------
+::
+
+    from graphics_transforms import views
+    views.setup()                                   # off screen, theme, size
+
+    scene = views.Scene()
+    scene.add_mesh(views.models.aircraft(), name="plane")
+    view = views.LiveView(scene)                    # PNG frames in an ipywidgets.Image
+    ctl = views.FixedAnglesController()             # holds the angles, computes .matrix
+    yaw = views.main_slider(views.angle_slider("yaw z", 0, -180, 180))
+    shown = views.MatrixDisplay(ctl.matrix)
+
+    def update(yaw):                                # runs on the kernel's main thread
+        ctl.set(z=yaw)                              # radians arrive here
+        scene.set_matrix("plane", ctl.matrix)
+        shown.value = ctl.matrix
+
+    views.connect({"yaw": yaw}, update, view)       # slider -> update -> one new frame
+    views.layout(view, [yaw, shown])                # the cell's last line displays it
+
+Design: why an ``ipywidgets.Image`` and not trame / WebGL
+---------------------------------------------------------
+A :class:`LiveView` renders with ``pyvista.Plotter(off_screen=True)`` (VTK through
+EGL, no X server), encodes the frame as PNG and puts it into an
+``ipywidgets.Image``. Mouse drag (orbit) and wheel (zoom) come back through
+``ipyevents``. Frames and events travel over the kernel's own comm channel, so
+the view works the same on a laptop, on Binder and on JupyterHub (the browser
+only ever talks to the Jupyter server's address, whatever its base URL), needs
+no WebGL and no extra port. pyvista's trame backends draw into an iframe served
+from ``localhost:<random port>``, which a hub user's browser cannot reach without
+extra proxy configuration, so they are never chosen here. Measured kernel-side
+cost per update is in ``benchmarks/bench_views.py`` (a few ms at 480x360).
+
+The black-view trap (GUIDE §6) and how it is avoided
+----------------------------------------------------
+With ipykernel 7 and JupyterLab 4.6, widget messages can arrive on a *subshell*
+thread, but VTK's EGL window renders correctly only from the thread that
+created it (the kernel's main thread); rendering from the callback thread gives
+black or noisy frames after the first. So :func:`connect` and the orbit handler
+never render in the callback: they mark the view dirty and schedule **one**
+update on the main thread's asyncio loop with ``loop.call_soon_threadsafe``;
+events that pile up during a drag coalesce into that single update, which reads
+the widgets' newest values. When the change happens on the main thread already
+(a notebook cell or nbval setting ``slider.value``), the update runs at once, so
+the effect is immediate and deterministic.
+
+How to write a notebook cell with a live view
+---------------------------------------------
+- One :func:`setup` call in the first code cell; it prints nothing.
+- Build the scene, controller and sliders in one cell and end the cell with
+  ``views.layout(view, controls)`` (or ``view`` alone) as its **last expression**.
+  The output then holds the live widget *and* a PNG of the current frame and a
+  fixed one-line ``text/plain``. nbval skips ``image/png`` and the widget-view
+  mime (``application/vnd.jupyter.widget-view+json``) and compares the text,
+  which is deterministic, so such a cell needs **no** ``# NBVAL_IGNORE_OUTPUT``.
+- Do not ``print`` inside slider callbacks (that output would land in whatever
+  cell ran last); show numbers with :class:`MatrixDisplay` or a widget.
+- Cells that move a slider for the reader (``yaw.value = 30``) then print
+  rounded numbers are fine: the update ran synchronously before the print.
+- Don't display ``plotter.show()`` or raw pyvista objects: their output is not
+  deterministic.
+- After executing, run ``python tools/clean_notebooks.py notebooks/NAME.ipynb``:
+  it strips widget state and widget-view mime, so an unexecuted notebook opened
+  in JupyterLab (or on GitHub) shows the committed PNG instead of
+  "model not found", and the file stays small.
+
+DOM contract (for the browser test)
+-----------------------------------
+The live view's Image has CSS class ``gt-view3d``; the notebook's main slider
+has class ``gt-main-slider`` (:func:`main_slider`).
+"""
+
+from __future__ import annotations
+
+from importlib import import_module as _import_module
+
+from ._env import setup, environment, FRONTEND_ENV_VARS  # no pyvista import here
+
+#: Public name -> submodule that defines it (imported on first use).
+_LAZY = {
+    "Scene": "scene",
+    "LiveView": "live",
+    "connect": "live",
+    "Panel": "widgets",
+    "layout": "widgets",
+    "angle_slider": "widgets",
+    "AngleSlider": "widgets",
+    "main_slider": "widgets",
+    "MatrixDisplay": "widgets",
+    "StatusLine": "widgets",
+    "matrix_html": "widgets",
+    "Controller": "controllers",
+    "FixedAnglesController": "controllers",
+    "AxisAngleController": "controllers",
+    "MatrixController": "controllers",
+    "plot_error_curve": "plots",
+    "plot_angle_paths": "plots",
+    "house_style": "plots",
+    "ERRORS": "live",
+}
+_SUBMODULES = {"models", "scene", "live", "widgets", "controllers", "plots"}
+
+__all__ = ["setup", "environment", *sorted(_LAZY), *sorted(_SUBMODULES)]
+
+
+def __getattr__(name: str):
+    if name in _SUBMODULES:
+        return _import_module(f".{name}", __name__)
+    if name in _LAZY:
+        mod = _import_module(f".{_LAZY[name]}", __name__)
+        return getattr(mod, name)
+    raise AttributeError(f"module 'graphics_transforms.views' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

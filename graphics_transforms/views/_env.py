@@ -1,0 +1,152 @@
+"""Set-up of the rendering environment: one call in a notebook's first cell.
+
+This module must not import pyvista at import time: :func:`setup` sets
+``VTK_DEFAULT_OPENGL_WINDOW`` first (that removes VTK's "bad X server
+connection" warning, GUIDE §6) and only then imports pyvista.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+__all__ = ["setup", "environment"]
+
+#: Environment variables that mean "a Jupyter server started this kernel for a
+#: browser" (JupyterLab / Notebook 7 / nbclassic set JPY_SESSION_NAME).
+FRONTEND_ENV_VARS = ("JPY_SESSION_NAME", "VSCODE_PID")
+#: Words in the parent process's command line that mean "no frontend".
+HEADLESS_PARENTS = ("nbconvert", "nbclient", "pytest", "papermill", "nbval")
+
+DEFAULT_SIZE = (480, 360)
+
+_STATE: dict = {
+    "configured": False,
+    "size": DEFAULT_SIZE,
+    "theme": "light",
+    "mode": None,
+}
+
+THEMES = {
+    # background, text colour, matplotlib face, accent cycle
+    "light": {"background": "#f5f5f7", "text": "#222222"},
+    "dark": {"background": "#1e1f24", "text": "#e8e8e8"},
+}
+
+
+def _parent_cmdline() -> str:
+    pid = os.environ.get("JPY_PARENT_PID") or str(os.getppid())
+    try:
+        with open(f"/proc/{int(pid)}/cmdline", "rb") as fh:
+            return fh.read().replace(b"\0", b" ").decode("utf-8", "replace")
+    except (OSError, ValueError):
+        return ""
+
+
+def _in_kernel() -> bool:
+    ip = sys.modules.get("IPython")
+    if ip is None:
+        return False
+    try:
+        shell = ip.get_ipython()
+    except Exception:  # pragma: no cover - exotic shells
+        return False
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
+
+
+def detect_mode() -> tuple[str, str]:
+    """``("live" | "static", reason)``: is a browser frontend showing the widgets?
+
+    ``GT_VIEWS_MODE=live|static`` overrides. Otherwise "static" when not in a
+    Jupyter kernel or when the kernel's parent is nbconvert / nbclient / pytest
+    (nbval) / papermill; "live" otherwise (a wrong "live" only costs an unused
+    widget, a wrong "static" would lose the live view, so doubt means live).
+    """
+    forced = os.environ.get("GT_VIEWS_MODE", "").strip().lower()
+    if forced in {"live", "static"}:
+        return forced, "GT_VIEWS_MODE"
+    if not _in_kernel():
+        return "static", "not in a Jupyter kernel"
+    parent = _parent_cmdline()
+    for word in HEADLESS_PARENTS:
+        if word in parent:
+            return "static", f"kernel started by {word}"
+    for var in FRONTEND_ENV_VARS:
+        if os.environ.get(var):
+            return "live", var
+    return "live", "Jupyter kernel"
+
+
+def _style_pyvista(pv, size, theme: str) -> None:
+    colors = THEMES[theme]
+    t = pv.global_theme
+    t.background = colors["background"]
+    t.font.color = colors["text"]
+    t.window_size = list(size)
+    t.smooth_shading = True
+    t.show_scalar_bar = False
+    t.jupyter_backend = "static"   # only for stray plotter.show() calls
+    t.anti_aliasing = None
+    t.multi_samples = 0
+
+
+def setup(size=DEFAULT_SIZE, theme: str = "light") -> None:
+    """Configure off-screen rendering, the house theme and the view size.
+
+    Call it once in a notebook's first code cell. Safe to call again (e.g.
+    with another ``size``) and safe if pyvista was already imported.
+
+    Parameters
+    ----------
+    size : (int, int)
+        Default width and height in pixels of every :class:`LiveView`.
+    theme : {"light", "dark"}
+        House style for pyvista scenes and matplotlib figures.
+
+    Returns
+    -------
+    None
+        Prints nothing. :func:`environment` tells what was chosen.
+    """
+    if theme not in THEMES:
+        raise ValueError(f"expected theme one of {sorted(THEMES)}, got {theme!r}")
+    try:
+        w, h = (int(size[0]), int(size[1]))
+    except (TypeError, ValueError, IndexError) as exc:
+        raise ValueError(f"expected size (width, height) in pixels, got {size!r}") from exc
+    if not (16 <= w <= 4096 and 16 <= h <= 4096):
+        raise ValueError(f"expected size between 16 and 4096 pixels, got {size!r}")
+    # Before pyvista / vtk are imported (if they already are, VTK keeps its
+    # choice and off-screen EGL still works; only the warning may show).
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
+    import pyvista as pv
+
+    pv.OFF_SCREEN = True
+    _style_pyvista(pv, (w, h), theme)
+    from . import plots
+
+    plots.house_style(theme)
+    mode, reason = detect_mode()
+    _STATE.update(configured=True, size=(w, h), theme=theme, mode=mode, reason=reason)
+    return None
+
+
+def environment() -> dict:
+    """What :func:`setup` chose: size, theme, mode ("live"/"static") and why, hub."""
+    if _STATE["mode"] is None:
+        mode, reason = detect_mode()
+        _STATE.update(mode=mode, reason=reason)
+    hub = bool(os.environ.get("JUPYTERHUB_SERVICE_PREFIX") or os.environ.get("BINDER_SERVICE_HOST"))
+    return {**_STATE, "hub": hub,
+            "base_url": os.environ.get("JUPYTERHUB_SERVICE_PREFIX", "/")}
+
+
+def ensure_setup() -> None:
+    """Run :func:`setup` with defaults unless it already ran."""
+    if not _STATE["configured"]:
+        setup(_STATE["size"], _STATE["theme"])
+
+
+def default_size() -> tuple[int, int]:
+    return tuple(_STATE["size"])

@@ -1,0 +1,890 @@
+"""Controllers, checkers and figures for notebook 02 (homogeneous matrices, EQ 2–17).
+
+GUIDE §5 pattern: each controller holds the state of one live demo and does
+the math through the core (:mod:`graphics_transforms.transforms`,
+:mod:`graphics_transforms.placement`); the notebook only wires sliders to
+``controller.set(...)`` and copies ``controller.matrices`` into a
+:class:`~graphics_transforms.views.Scene`. Controllers take **radians**
+(the sliders of :func:`~graphics_transforms.views.angle_slider` deliver
+radians) and never produce a non-finite matrix at any slider position: the
+degenerate positions (a nose along ±x for FIGURE 11, w → 0 for EQ 11) are
+handled and reported in ``controller.note``.
+
+Also here: the exercise checkers of notebook 02 (numpy + core only) and
+:func:`plot_projections`, the notebook's own FIGURE 11–12.
+"""
+
+from __future__ import annotations
+
+import html as _html
+
+import numpy as np
+
+from .. import placement as _pl
+from .. import transforms as _t
+from ..exercises import (
+    REVERSED_MSG,
+    Feedback,
+    check_array,
+    common_matrix_mistakes,
+)
+
+__all__ = [
+    "ConventionsDemo",
+    "OrderController",
+    "BasicTransformController",
+    "PivotController",
+    "PlacementController",
+    "direction_from_angles",
+    "level_up",
+    "plot_projections",
+    "arrow_matrix",
+    "ConventionsView",
+    "OrderView",
+    "BasicTransformView",
+    "PivotView",
+    "PlacementView",
+    "matrix_text",
+    "equation_html",
+    "check_composition",
+    "check_pose",
+    "check_rigid_classifier",
+    "RIGID_CASES",
+]
+
+
+def _fmt(x: float, digits: int = 3) -> str:
+    v = round(float(x), digits)
+    return f"{0.0 if v == 0 else v:g}"
+
+
+def equation_html(*parts, digits: int = 3) -> str:
+    """One line of matrices and words: strings are shown as text, arrays as matrices.
+
+    ``equation_html("P′ =", M, P)`` lays out ``P′ = [M] [P]`` with
+    :func:`~graphics_transforms.views.matrix_html` (an HTML table, no MathJax),
+    for an ``ipywidgets.HTML``. A 1-D array is a column; pass ``v[None, :]``
+    for a row.
+    """
+    from .widgets import matrix_html
+
+    cells = []
+    for p in parts:
+        if isinstance(p, str):
+            cells.append(f'<span style="padding:0 4px;font-family:serif;font-size:15px">'
+                         f'{_html.escape(p)}</span>')
+        else:
+            cells.append(matrix_html(p, digits))
+    return ('<div class="gt-equation" style="display:flex;align-items:center;'
+            f'flex-wrap:nowrap;gap:2px;margin:4px 0">{"".join(cells)}</div>')
+
+
+# --------------------------------------------------------------------------- EQ 5 / EQ 7
+
+
+class ConventionsDemo:
+    """The same transform with column vectors (EQ 6) and row vectors (EQ 7).
+
+    Column: ``P' = T · R · P``. Row: ``P'ᵀ = Pᵀ · Rᵀ · Tᵀ`` — the order
+    reverses and every matrix is transposed; the point is the same.
+
+    Parameters
+    ----------
+    point : array_like, shape (3,)
+    angle : float
+        Rotation about z, radians.
+    offset : array_like, shape (3,)
+        The translation.
+    """
+
+    MODES = ("column vectors (EQ 6)", "row vectors (EQ 7)", "side by side")
+
+    def __init__(self, point=(1.0, 0.0, 0.0), angle=np.pi / 2, offset=(2.0, 0.0, 0.0)):
+        self.point = np.asarray(point, dtype=float)
+        self.mode = self.MODES[2]
+        self.set(angle=angle, offset=offset)
+
+    def set(self, angle=None, offset=None, mode=None) -> None:
+        if angle is not None:
+            self.angle = float(angle)
+        if offset is not None:
+            self.offset = np.asarray(offset, dtype=float)
+        if mode is not None:
+            if mode not in self.MODES:
+                raise ValueError(f"expected a mode among {self.MODES}, got {mode!r}")
+            self.mode = mode
+        self.T = _t.translate(self.offset)
+        self.R = _t.rotate_z(self.angle)
+
+    @property
+    def column_result(self) -> np.ndarray:
+        return _t.transform_points(_t.compose(self.T, self.R), self.point)
+
+    @property
+    def row_result(self) -> np.ndarray:
+        M_row = _t.compose(_t.row_vector_form(self.R), _t.row_vector_form(self.T))
+        return _t.transform_points_row(self.point, M_row)
+
+    def column_html(self) -> str:
+        P = _t.to_homogeneous(self.point)
+        return equation_html("P′ =", _t.to_homogeneous(self.column_result), "= T ·", self.T,
+                             "R ·", self.R, "P", P)
+
+    def row_html(self) -> str:
+        P = _t.to_homogeneous(self.point)[None, :]
+        Pr = _t.to_homogeneous(self.row_result)[None, :]
+        return equation_html("P′ᵀ =", Pr, "= Pᵀ", P, "· Rᵀ", self.R.T, "· Tᵀ", self.T.T)
+
+    def html(self) -> str:
+        col = ("<div><b>column vectors</b> (EQ 6): P′ = T R P, the rightmost matrix acts first"
+               f"{self.column_html()}</div>")
+        row = ("<div><b>row vectors</b> (EQ 7): P′ᵀ = Pᵀ Rᵀ Tᵀ, the leftmost matrix acts first"
+               f"{self.row_html()}</div>")
+        if self.mode == self.MODES[0]:
+            return col
+        if self.mode == self.MODES[1]:
+            return row
+        return f'<div style="display:flex;flex-direction:column;gap:6px">{col}{row}</div>'
+
+
+# --------------------------------------------------------------------------- EQ 6
+
+
+class OrderController:
+    """Translate and rotate in both orders (EQ 6): ``T·R`` versus ``R·T``.
+
+    ``T·R`` (column vectors, rightmost first) rotates the aircraft in place and
+    then moves it; ``R·T`` moves it and then swings it, translation and all,
+    about the world origin.
+
+    Attributes
+    ----------
+    order : str
+        ``"T·R"`` or ``"R·T"``: the order shown solid; the other is the ghost.
+    matrices : dict
+        ``{"plane": ..., "ghost": ...}`` for the scene.
+    """
+
+    ORDERS = ("T·R", "R·T")
+
+    def __init__(self, distance: float = 3.0, angle: float = np.radians(60), order: str = "T·R"):
+        self.order = "T·R"
+        self.set(distance=distance, angle=angle, order=order)
+
+    def set(self, distance=None, angle=None, order=None) -> None:
+        if distance is not None:
+            self.distance = float(distance)
+        if angle is not None:
+            self.angle = float(angle)
+        if order is not None:
+            if order not in self.ORDERS:
+                raise ValueError(f"expected an order among {self.ORDERS}, got {order!r}")
+            self.order = order
+        self.T = _t.translate(self.distance, 0.0, 0.0)  # EQ 9
+        self.R = _t.rotate_y(self.angle)  # EQ 13
+        self.TR = _t.compose(self.T, self.R)  # EQ 6: rotate first, then translate
+        self.RT = _t.compose(self.R, self.T)  # EQ 6: translate first, then rotate
+
+    @property
+    def matrix(self) -> np.ndarray:
+        return self.TR if self.order == "T·R" else self.RT
+
+    @property
+    def other(self) -> np.ndarray:
+        return self.RT if self.order == "T·R" else self.TR
+
+    @property
+    def matrices(self) -> dict:
+        return {"plane": self.matrix, "ghost": self.other}
+
+    def summary(self) -> str:
+        def where(M):
+            p = M[:3, 3]
+            return "(" + ", ".join(_fmt(v, 2) for v in p) + ")"
+
+        return (f"T·R puts the aircraft's origin at {where(self.TR)}; "
+                f"R·T puts it at {where(self.RT)}")
+
+
+# --------------------------------------------------------------------------- EQ 8-14, 17
+
+
+class BasicTransformController:
+    """One of the basic transforms of EQ 9–14, or their general affine product (EQ 17).
+
+    ``set(kind=..., tx=..., sx=..., s=..., angle=...)``; ``matrix`` is the
+    transform as the book writes it (for EQ 11 the bottom-right entry is
+    ``1/S``), ``scene_matrix`` the same transform after the homogeneous divide
+    (what a renderer needs; identical except for EQ 11).
+    """
+
+    KINDS = {
+        "translate (EQ 9)": ("tx", "ty", "tz"),
+        "scale (EQ 10)": ("sx", "sy", "sz"),
+        "uniform scale via w (EQ 11)": ("s",),
+        "rotate about x (EQ 12)": ("angle",),
+        "rotate about y (EQ 13)": ("angle",),
+        "rotate about z (EQ 14)": ("angle",),
+        "affine T·Rz·S (EQ 8, EQ 17)": ("tx", "ty", "tz", "sx", "sy", "sz", "angle"),
+    }
+    DEFAULTS = dict(tx=0.0, ty=0.0, tz=0.0, sx=1.0, sy=1.0, sz=1.0, s=1.0, angle=0.0)
+
+    def __init__(self, kind: str = "translate (EQ 9)", **params):
+        self.params = dict(self.DEFAULTS)
+        self.kind = kind
+        self.set(kind=kind, **params)
+
+    def set(self, kind=None, **params) -> None:
+        if kind is not None:
+            if kind not in self.KINDS:
+                raise ValueError(f"expected a kind among {list(self.KINDS)}, got {kind!r}")
+            self.kind = kind
+        for k, v in params.items():
+            if k not in self.DEFAULTS:
+                raise ValueError(f"expected parameters among {sorted(self.DEFAULTS)}, got {k!r}")
+            self.params[k] = float(v)
+        self.note = ""
+        p = self.params
+        k = self.kind
+        if k.startswith("translate"):
+            M = _t.translate(p["tx"], p["ty"], p["tz"])  # EQ 9
+        elif k.startswith("scale"):
+            M = _t.scale(*self._safe_scales())  # EQ 10
+        elif k.startswith("uniform"):
+            M = _t.homogeneous_scale(self._safe(p["s"], "S"))  # EQ 11: w = 1/S
+        elif k.endswith("(EQ 12)"):
+            M = _t.rotate_x(p["angle"])
+        elif k.endswith("(EQ 13)"):
+            M = _t.rotate_y(p["angle"])
+        elif k.endswith("(EQ 14)"):
+            M = _t.rotate_z(p["angle"])
+        else:  # EQ 17: the general affine form, here T·Rz·S
+            M = _t.compose(_t.translate(p["tx"], p["ty"], p["tz"]), _t.rotate_z(p["angle"]),
+                           _t.scale(*self._safe_scales()))
+        self.matrix = M
+
+    def _safe(self, v: float, name: str) -> float:
+        if abs(v) < 1e-3:
+            self.note = f"{name} = 0 would flatten the aircraft to a point or a plane; shown as 0.001"
+            return 1e-3 if v >= 0 else -1e-3
+        return v
+
+    def _safe_scales(self):
+        p = self.params
+        return tuple(self._safe(p[k], k) for k in ("sx", "sy", "sz"))
+
+    @property
+    def parameters(self) -> tuple:
+        """The slider names this kind uses."""
+        return self.KINDS[self.kind]
+
+    @property
+    def scene_matrix(self) -> np.ndarray:
+        """The matrix after the homogeneous divide by its bottom-right entry (EQ 11)."""
+        return self.matrix / self.matrix[3, 3]
+
+    def divide_html(self, point=(1.0, 1.0, 1.0)) -> str:
+        """``M·P`` as a 4-vector, then the divide by w (for EQ 11)."""
+        h = self.matrix @ _t.to_homogeneous(point)
+        return equation_html("M ·", _t.to_homogeneous(point), "=", h, "÷ w →",
+                             _t.from_homogeneous(h))
+
+
+# --------------------------------------------------------------------------- pivot
+
+
+class PivotController:
+    """Rotate about an arbitrary point: ``T(p)·R(θ)·T(-p)`` (translate, rotate, translate back).
+
+    The pivot lies on the +x wing tip's height line: ``p = (px, 0, 0)``; the
+    rotation is about the world y direction through ``p``. ``matrices`` gives
+    the rotation about ``p`` (``"plane"``) and, for contrast, the same rotation
+    about the origin (``"ghost"``).
+    """
+
+    def __init__(self, pivot_x: float = 1.5, angle: float = np.radians(45)):
+        self.set(pivot_x=pivot_x, angle=angle)
+
+    def set(self, pivot_x=None, angle=None) -> None:
+        if pivot_x is not None:
+            self.pivot = np.array([float(pivot_x), 0.0, 0.0])
+        if angle is not None:
+            self.angle = float(angle)
+        self.matrix = _pl.rotate_about_point(self.pivot, [0.0, 1.0, 0.0], self.angle)
+        self.about_origin = _t.rotate_y(self.angle)
+        self.factors = (_t.translate(self.pivot), _t.rotate_y(self.angle), _t.translate(-self.pivot))
+
+    @property
+    def matrices(self) -> dict:
+        return {"plane": self.matrix, "ghost": self.about_origin, "pivot": _t.translate(self.pivot)}
+
+
+# --------------------------------------------------------------------------- FIGURE 10-13
+
+
+def direction_from_angles(heading, pitch) -> np.ndarray:
+    """Unit nose direction from a heading (about y, from +z toward +x) and a pitch (up from the x-z plane).
+
+    ``(cos p · sin h, sin p, cos p · cos h)``; heading 0, pitch 0 is +z (the
+    aircraft's object-space nose). Radians; stacks broadcast.
+    """
+    h, p = np.asarray(heading, dtype=float), np.asarray(pitch, dtype=float)
+    return np.stack([np.cos(p) * np.sin(h), np.sin(p), np.cos(p) * np.cos(h)], axis=-1)
+
+
+def level_up(heading, pitch) -> np.ndarray:
+    """The up direction of a wings-level aircraft with that heading and pitch (⟂ the nose)."""
+    h, p = np.asarray(heading, dtype=float), np.asarray(pitch, dtype=float)
+    return np.stack([-np.sin(p) * np.sin(h), np.cos(p), -np.sin(p) * np.cos(h)], axis=-1)
+
+
+class PlacementController:
+    """Place the aircraft from a desired direction, both routes (FIGURE 10–13, EQ 15–16).
+
+    Sliders give heading, pitch (the desired nose direction ``d``, via
+    :func:`direction_from_angles`), roll about the nose, and a position.
+    The desired up is the wings-level up turned by the roll, so it is never
+    parallel to ``d`` and no slider position is singular for route (b).
+
+    - route (a), ``projections``: :func:`~graphics_transforms.placement.align_rotations_from_projections`
+      — the FIGURE 11 angle about x, the FIGURE 12 angle about y, and the
+      third rotation about the nose that sets the up;
+    - route (b), ``axes``: :func:`~graphics_transforms.placement.frame_from_direction`
+      — the unit axes into the columns (EQ 16).
+
+    ``difference`` is ``max |M_a − M_b|`` (zero up to rounding). A nose along
+    ±x has no y-z projection (FIGURE 11's angle is undefined); route (a) then
+    takes that angle as 0 and ``note`` says so.
+    """
+
+    def __init__(self, heading=np.radians(40), pitch=np.radians(25), roll=0.0, position=(1.0, 0.5, 0.0)):
+        self.heading, self.pitch, self.roll = 0.0, 0.0, 0.0
+        self.position = np.asarray(position, dtype=float)
+        self.set(heading=heading, pitch=pitch, roll=roll)
+
+    def set(self, heading=None, pitch=None, roll=None, x=None, y=None, z=None) -> None:
+        if heading is not None:
+            self.heading = float(heading)
+        if pitch is not None:
+            self.pitch = float(pitch)
+        if roll is not None:
+            self.roll = float(roll)
+        for i, v in enumerate((x, y, z)):
+            if v is not None:
+                self.position = self.position.copy()
+                self.position[i] = float(v)
+        d = direction_from_angles(self.heading, self.pitch)
+        up0 = level_up(self.heading, self.pitch)
+        # roll the level up about the nose (right-hand rule about d)
+        up = np.cos(self.roll) * up0 + np.sin(self.roll) * np.cross(d, up0)
+        self.direction, self.up = d, up
+        self.route_a = _pl.align_rotations_from_projections(
+            d, up=up, position=self.position, allow_degenerate=True)
+        self.route_b = _pl.frame_from_direction(d, up, self.position)
+        r = float(np.hypot(d[1], d[2]))
+        self.note = ("the nose is along ±x: its projection onto the y-z plane (FIGURE 11) is a "
+                     "point, so the x angle is undefined; taken as 0" if r < _pl.PARALLEL_SIN else "")
+        nose_only = _pl.align_rotations_from_projections(d, position=self.position,
+                                                         allow_degenerate=True)
+        self.nose_only = nose_only.matrix
+
+    @property
+    def difference(self) -> float:
+        return float(np.abs(self.route_a.matrix - self.route_b).max())
+
+    @property
+    def matrices(self) -> dict:
+        return {"plane": self.route_a.matrix, "ghost": self.route_b}
+
+    def arrows(self, length: float = 2.5) -> dict:
+        """Start and vector of the arrows to draw: d, its y-z projection, its x-z form."""
+        a = self.route_a
+        return {
+            "direction": (self.position, length * self.direction),
+            "yz": (self.position, length * a.yz_projection),
+            "xz": (self.position, length * a.xz_projection),
+        }
+
+    def angles_text(self) -> str:
+        a = self.route_a
+        deg = [np.degrees(v) for v in (a.x_angle, a.y_angle, a.roll)]
+        return (f"x angle (FIGURE 11) {deg[0]:7.2f}°, y angle (FIGURE 12) {deg[1]:7.2f}°, "
+                f"roll about the nose {deg[2]:7.2f}°; max |M_a - M_b| = {self.difference:.1e}")
+
+
+def plot_projections(direction, ax=None):
+    """The notebook's FIGURE 11–12: a direction's projections onto the y-z and x-z planes.
+
+    Left: the unit direction's projection ``(dy, dz)`` onto the y-z plane
+    (FIGURE 11) and the angle ψ it makes with z (the x rotation is ``-ψ``).
+    Right: the direction after that rotation, ``(dx, 0, r)``, in the x-z plane
+    (FIGURE 12), and its angle β from z (the y rotation).
+
+    Returns the matplotlib figure.
+    """
+    import matplotlib.pyplot as plt
+
+    a = _pl.align_rotations_from_projections(direction, allow_degenerate=True)
+    d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    if ax is None:
+        fig, ax = plt.subplots(1, 2, figsize=(8, 3.8))
+    else:
+        fig = ax[0].figure
+    psi, beta = -float(a.x_angle), float(a.y_angle)
+    panels = [
+        (ax[0], (d[2], d[1]), "z", "y", psi,
+         f"FIGURE 11: onto the y-z plane\nψ = {np.degrees(psi):.1f}°  (x angle = −ψ)"),
+        (ax[1], (a.xz_projection[2], a.xz_projection[0]), "z", "x", beta,
+         f"FIGURE 12: after Rx(ψ), in the x-z plane\nβ = {np.degrees(beta):.1f}°  (y angle = β)"),
+    ]
+    for axis, (h, v), hl, vl, ang, title in panels:
+        axis.axhline(0, color="0.6", lw=0.8)
+        axis.axvline(0, color="0.6", lw=0.8)
+        axis.add_patch(plt.Circle((0, 0), 1, fill=False, color="0.85", lw=0.8))
+        axis.annotate("", xy=(h, v), xytext=(0, 0),
+                      arrowprops=dict(arrowstyle="-|>", color="C1", lw=2))
+        t = np.linspace(0, ang, 30)
+        axis.plot(0.35 * np.cos(t), 0.35 * np.sin(t), color="C0")
+        axis.set_xlim(-1.15, 1.15)
+        axis.set_ylim(-1.15, 1.15)
+        axis.set_aspect("equal")
+        axis.set_xlabel(hl)
+        axis.set_ylabel(vl)
+        axis.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+# --------------------------------------------------------------------------- exercises
+
+
+def check_composition(answer, *, scale_xyz, angle, offset) -> Feedback:
+    """Exercise 1: M that scales by ``scale_xyz``, then rotates ``angle`` about y, then translates.
+
+    Right answer ``T(offset) · Ry(angle) · S(scale_xyz)`` (EQ 6: rightmost
+    first). Names: the transpose (row vectors, EQ 7), the reversed order
+    ``S·Ry·T``, other wrong orders, degrees passed as radians, a wrong sign.
+    """
+
+    def build(theta):
+        return _t.compose(_t.translate(offset), _t.rotate_y(theta), _t.scale(*scale_xyz))
+
+    S, R, T = _t.scale(*scale_xyz), _t.rotate_y(angle), _t.translate(offset)
+    mistakes = common_matrix_mistakes(
+        build, angle, reversed_build=lambda th: _t.compose(S, _t.rotate_y(th), T))
+    mistakes[REVERSED_MSG + " (you wrote S·R·T)"] = mistakes.pop(REVERSED_MSG)
+    mistakes[
+        "the rotation acts after the translation (R·T·S): the aircraft swings about the "
+        "world origin instead of turning in place"] = _t.compose(R, T, S)
+    mistakes[
+        "the scale acts last (T·S·R or S·T·R): a non-uniform scale after the rotation "
+        "stretches along the world axes, not the aircraft's"] = _t.compose(T, S, R)
+    mistakes["the translation is scaled too (S·T·R)"] = _t.compose(S, T, R)
+    mistakes["the translation is missing"] = _t.compose(R, S)
+    return check_array(answer, build(angle), mistakes=mistakes, name="your matrix")
+
+
+def check_pose(answer, *, nose, up_hint, position) -> Feedback:
+    """Exercise 2: the 4×4 that places the aircraft (EQ 16): columns X, Y, Z, position.
+
+    Names: axes written as rows (the transpose), a left-handed X (``Z × up``),
+    the raw up hint used as Y (not orthogonal to the nose), a missing or
+    rotated translation (``R·T(p)``, the reversed order), the nose pointing
+    backwards, axes not normalised.
+    """
+    right = _pl.frame_from_direction(nose, up_hint, position)
+    R = right.copy()
+    R[:3, 3] = 0.0
+    Z = right[:3, 2]
+    up = np.asarray(up_hint, dtype=float)
+    X_raw, Y_raw = np.cross(up, Z), np.cross(Z, np.cross(up, Z))
+    mistakes = {}
+    rows = right.copy()
+    rows[:3, :3] = right[:3, :3].T
+    mistakes["the axes are written as rows, not columns: EQ 16 puts X, Y, Z in the "
+             "columns of M (X = M·x is M's first column)"] = rows
+    left = right.copy()
+    left[:3, 0] *= -1
+    mistakes["X points the wrong way (Z × up instead of up × Z): the frame is left-handed, "
+             "a reflection; check X × Y = Z"] = left
+    raw = right.copy()
+    raw[:3, 1] = up / np.linalg.norm(up)
+    mistakes["Y is the raw up hint, which is not perpendicular to the nose: use Y = Z × X"] = raw
+    mistakes[REVERSED_MSG + ": R·T(p) rotates the translation too; "
+             "the position goes in the last column as it is (T(p)·R)"] = _t.compose(
+        R, _t.translate(position))
+    mistakes["the position is missing from the last column"] = R
+    back = _pl.frame_from_direction(-np.asarray(nose, dtype=float), up_hint, position)
+    mistakes["the nose points backwards: Z = unit(target - position), not position - target"] = back
+    unnorm = right.copy()
+    unnorm[:3, 0], unnorm[:3, 1], unnorm[:3, 2] = X_raw, Y_raw, np.asarray(nose, dtype=float)
+    mistakes["the axes are not unit length: normalise X, Y and Z (EQ 16 needs unit axes)"] = unnorm
+    fb = check_array(answer, right, mistakes=mistakes, name="your matrix")
+    if not fb and fb.message.startswith("not quite"):
+        a = np.asarray(answer, dtype=float)
+        if a.shape == (4, 4):
+            report = _pl.rigid_motion_report(a)
+            if not report.rigid:
+                return Feedback(False, f"{fb.message}; and it is {report}")
+    return fb
+
+
+def _rigid_cases():
+    Rt = _t.compose(_t.translate(1.0, 2.0, 3.0), _t.rotate_axis([1.0, 1.0, 0.0], 0.7))
+    shear = np.eye(4)
+    shear[0, 1] = 0.5
+    noisy = _t.rotate_z(0.4)
+    noisy[:3, :3] += 1e-9
+    persp = np.eye(4)
+    persp[3, 2] = -1.0
+    persp[3, 3] = 0.0
+    return [
+        ("a rotation and a translation", Rt, True),
+        ("the same matrix in row-vector form (transposed, EQ 7)", Rt.T, False),
+        ("a rotation with rounding noise of 1e-9", noisy, True),
+        ("the identity (EQ 4)", _t.identity(), True),
+        ("a uniform scale by 2 (EQ 10)", _t.scale(2.0), False),
+        ("a uniform scale through w (EQ 11)", _t.homogeneous_scale(2.0), False),
+        ("a mirror: scale(1, 1, -1)", _t.scale(1.0, 1.0, -1.0), False),
+        ("a shear", shear, False),
+        ("a rotation by 90 degrees, i.e. of rotate_z(90) in radians", _t.rotate_z(90.0), True),
+        ("a perspective matrix (bottom row 0 0 -1 0)", persp, False),
+    ]
+
+
+#: The matrices :func:`check_rigid_classifier` tries: ``(description, M, rigid?)``.
+RIGID_CASES = _rigid_cases()
+
+
+def check_rigid_classifier(func) -> Feedback:
+    """Exercise 3: ``func(M) -> bool`` must decide whether a 4×4 is a rigid motion.
+
+    Runs ``func`` on :data:`RIGID_CASES` (rigid motions, the transposed one,
+    scales, the EQ 11 scale through w, a mirror, a shear, rounding noise, a
+    perspective matrix) and names the first case it gets wrong, with the
+    reason from :func:`~graphics_transforms.placement.rigid_motion_report`.
+    """
+    for desc, M, expected in RIGID_CASES:
+        try:
+            got = func(M.copy())
+        except Exception as exc:  # the student's code: report, don't crash
+            return Feedback(False, f"your function raised {type(exc).__name__}: {exc} on {desc}")
+        if not isinstance(got, (bool, np.bool_)):
+            return Feedback(False, f"expected True or False, got {got!r} on {desc}")
+        if bool(got) != expected:
+            if expected:
+                hint = ("it is rigid; compare with a tolerance (np.allclose), not with ==" if
+                        "noise" in desc else "it is rigid: RᵀR = I, det R = +1, bottom row 0 0 0 1")
+            else:
+                hint = str(_pl.rigid_motion_report(M))
+                if "transposed" in desc:
+                    hint = ("the transpose of a rigid motion puts the translation in the bottom "
+                            "row, which must be 0 0 0 1 for column vectors; " + hint)
+                if "w (EQ 11)" in desc:
+                    hint = "check the bottom-right entry too; " + hint
+            return Feedback(False, f"wrong on {desc}: you said {bool(got)}; {hint}")
+    return Feedback(True, f"Correct on all {len(RIGID_CASES)} test matrices")
+
+
+# Plain-text helpers the notebook prints
+
+
+def matrix_text(M, digits: int = 3) -> str:
+    """Rounded, aligned rows (for printed, nbval-checked output)."""
+    a = np.asarray(M, dtype=float)
+    cells = [[_fmt(v, digits) for v in row] for row in np.atleast_2d(a)]
+    w = max(len(c) for row in cells for c in row)
+    return "\n".join("[" + "  ".join(c.rjust(w) for c in row) + "]" for row in cells)
+
+
+
+
+# --------------------------------------------------------------------------- live demos
+#
+# Each builder returns a demo object: .scene, .view (LiveView), .controller,
+# .controls (name -> widget, what tests sweep), .panel (end a cell with the
+# demo to display it). Wiring follows the views package docstring: widgets ->
+# views.connect -> one callback on the main thread -> scene matrices + displays.
+
+
+def arrow_matrix(start, vector, min_length: float = 1e-6) -> np.ndarray:
+    """Place a unit arrow modelled along +z from the origin: start at ``start``, along ``vector``.
+
+    ``T(start) · R · diag(1, 1, |vector|)`` with ``R`` turning +z onto the
+    vector. A vector shorter than ``min_length`` gives a zero-length arrow
+    (the caller may hide it); the result is always finite.
+    """
+    v = np.asarray(vector, dtype=float)
+    n = float(np.linalg.norm(v))
+    if n < min_length:
+        return _t.compose(_t.translate(start), _t.scale(1.0, 1.0, 1e-6))
+    d = v / n
+    up = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    return _t.compose(_pl.frame_from_direction(d, up, start), _t.scale(1.0, 1.0, n))
+
+
+class _Demo:
+    """Common plumbing: the panel displays the demo; ``sweep`` support for tests."""
+
+    def _finish(self, controls: dict, callback, extra_widgets=(), side: str = "right"):
+        from . import layout
+        from .live import connect
+
+        self.controls = controls
+        self.update = connect(controls, callback, self.view)
+        self.panel = layout(self.view, [*controls.values(), *extra_widgets], side=side)
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.panel._repr_mimebundle_(**kwargs)
+
+
+def _base_scene(**kw):
+    from . import models
+    from .scene import Scene
+
+    scene = Scene(**kw)
+    scene.add_mesh(models.axes_triad(1.0), name="world")
+    return scene, models
+
+
+class ConventionsView(_Demo):
+    """Row vs column vectors side by side (EQ 5–7): a toggle and an angle slider, no 3D."""
+
+    def __init__(self):
+        import ipywidgets as W
+
+        from .widgets import angle_slider
+
+        self.controller = ConventionsDemo()
+        self.html = W.HTML(self.controller.html())
+        mode = W.ToggleButtons(options=ConventionsDemo.MODES, value=ConventionsDemo.MODES[2],
+                               style={"button_width": "150px"})
+        angle = angle_slider("angle z", 90, -180, 180, step=5)
+        self.controls = {"mode": mode, "angle": angle}
+
+        def update(change=None):
+            try:
+                self.controller.set(angle=angle.radians, mode=mode.value)
+                self.html.value = self.controller.html()
+            except Exception as exc:  # never a traceback in the notebook
+                from .live import report_error
+
+                report_error(exc, None, "conventions")
+
+        for w in self.controls.values():
+            w.observe(update, names="value")
+        self.panel = W.VBox([W.HBox([mode, angle]), self.html])
+
+    def _repr_mimebundle_(self, **kwargs):
+        data = self.panel._repr_mimebundle_(**kwargs) or {}
+        if isinstance(data, tuple):
+            data = data[0]
+        data = dict(data)
+        p = self.controller
+        data["text/plain"] = (f"column: P' = {np.round(p.column_result, 3).tolist()}   "
+                              f"row: P' = {np.round(p.row_result, 3).tolist()}")
+        data["text/html"] = self.controller.html()
+        return data
+
+
+class OrderView(_Demo):
+    """EQ 6: translate and rotate, order switched by a toggle; both end poses drawn."""
+
+    def __init__(self, angle_deg: float = 60.0, distance: float = 3.0):
+        import ipywidgets as W
+
+        from .live import LiveView
+        from .widgets import MatrixDisplay, angle_slider, main_slider
+
+        self.controller = OrderController(distance, np.radians(angle_deg))
+        self.scene, models = _base_scene(azimuth=0.0, elevation=60.0, distance=11.0)
+        plane = models.aircraft(1.6)
+        self.scene.add_mesh(plane, name="ghost", opacity=0.3)
+        self.scene.add_mesh(plane, name="plane")
+        self.view = LiveView(self.scene)
+        angle = main_slider(angle_slider("rotate y", angle_deg, -180, 180, step=5))
+        dist = W.FloatSlider(value=distance, min=0.0, max=4.0, step=0.25, description="translate x",
+                             style={"description_width": "70px"}, layout=W.Layout(width="300px"))
+        order = W.ToggleButtons(options=OrderController.ORDERS, value="T·R",
+                                tooltips=["rotate first, then translate",
+                                          "translate first, then rotate"],
+                                style={"button_width": "80px"})
+        self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=2)
+        self.caption = W.HTML()
+
+        def update(angle, distance, order):
+            c = self.controller
+            c.set(angle=angle, distance=distance, order=order)
+            for name, M in c.matrices.items():
+                self.scene.set_matrix(name, M)
+            self.matrix.matrix = c.matrix
+            self.caption.value = (f"<small>solid: {c.order} (this matrix); faint: the other "
+                                  f"order.<br>{_html.escape(c.summary())}</small>")
+
+        self._finish({"angle": angle, "distance": dist, "order": order}, update,
+                     [self.matrix, self.caption])
+
+
+class BasicTransformView(_Demo):
+    """EQ 9–14 and EQ 17: pick a transform, move its sliders, see its 4×4 beside the view."""
+
+    RANGES = dict(tx=(-3, 3, 0.1, 0.0), ty=(-3, 3, 0.1, 0.0), tz=(-3, 3, 0.1, 0.0),
+                  sx=(-2, 2.5, 0.05, 1.0), sy=(-2, 2.5, 0.05, 1.0), sz=(-2, 2.5, 0.05, 1.0),
+                  s=(0.1, 3, 0.05, 1.0))
+
+    def __init__(self, kind: str = "translate (EQ 9)"):
+        import ipywidgets as W
+
+        from .live import LiveView
+        from .widgets import MatrixDisplay, angle_slider
+
+        self.controller = BasicTransformController(kind)
+        self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0, distance=13.0)
+        plane = models.aircraft(1.6)
+        self.scene.add_mesh(plane, name="ghost", opacity=0.2)
+        self.scene.add_mesh(plane, name="plane")
+        self.view = LiveView(self.scene)
+        style, lay = {"description_width": "70px"}, W.Layout(width="300px")
+        controls = {"kind": W.Dropdown(options=list(BasicTransformController.KINDS), value=kind,
+                                       description="transform", style=style, layout=lay)}
+        for k, (lo, hi, st, v) in self.RANGES.items():
+            label = "S (w = 1/S)" if k == "s" else k
+            controls[k] = W.FloatSlider(value=v, min=lo, max=hi, step=st, description=label,
+                                        style=style, layout=lay, readout_format=".2f")
+        controls["angle"] = angle_slider("angle", 0, -180, 180, step=5)
+        self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
+        self.extra = W.HTML()
+
+        def update(kind, **params):
+            c = self.controller
+            c.set(kind=kind, **params)
+            for k, w in controls.items():
+                if k != "kind":
+                    w.layout.display = None if k in c.parameters else "none"
+            self.scene.set_matrix("plane", c.scene_matrix)
+            self.matrix.matrix = c.matrix
+            text = c.divide_html() if kind.startswith("uniform") else ""
+            if c.note:
+                text += f"<small>{_html.escape(c.note)}</small>"
+            self.extra.value = text
+
+        self._finish(controls, update, [self.matrix, self.extra])
+
+
+class PivotView(_Demo):
+    """Rotation about a point: ``T(p)·R·T(−p)``; the faint aircraft turns about the origin instead."""
+
+    def __init__(self, pivot_x: float = 1.5, angle_deg: float = 45.0):
+        import ipywidgets as W
+
+        from .live import LiveView
+        from .widgets import MatrixDisplay, angle_slider
+
+        self.controller = PivotController(pivot_x, np.radians(angle_deg))
+        self.scene, models = _base_scene(azimuth=0.0, elevation=65.0, distance=12.0)
+        import pyvista as pv
+
+        plane = models.aircraft(1.6)
+        self.scene.add_mesh(plane, name="ghost", opacity=0.3)
+        self.scene.add_mesh(plane, name="plane")
+        pin = models.colored(pv.Cylinder(center=(0, 0, 0), direction=(0, 1, 0), radius=0.08,
+                                         height=2.0), "nose")
+        self.scene.add_mesh(pin, name="pivot")
+        self.view = LiveView(self.scene)
+        style, lay = {"description_width": "70px"}, W.Layout(width="300px")
+        px = W.FloatSlider(value=pivot_x, min=-3, max=3, step=0.1, description="pivot x",
+                           style=style, layout=lay)
+        angle = angle_slider("rotate y", angle_deg, -180, 180, step=5)
+        self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
+        self.factors = W.HTML()
+
+        def update(pivot_x, angle):
+            c = self.controller
+            c.set(pivot_x=pivot_x, angle=angle)
+            for name, M in c.matrices.items():
+                self.scene.set_matrix(name, M)
+            self.matrix.matrix = c.matrix
+            self.factors.value = equation_html("M = T(p)", c.factors[0], "R", c.factors[1],
+                                               "T(−p)", c.factors[2], digits=2)
+
+        self._finish({"pivot_x": px, "angle": angle}, update, [self.matrix])
+        self.panel = _stack_below(self.panel, self.factors)
+
+
+def _stack_below(panel, *widgets):
+    """The panel with ``widgets`` underneath, still a Panel (PNG + fixed text for nbval)."""
+    import ipywidgets as W
+
+    from .widgets import Panel
+
+    outer = Panel(panel._gt_view, [panel, *widgets],
+                  layout=W.Layout(display="flex", flex_flow="column", align_items="flex-start"))
+    outer._gt_controls = panel._gt_controls
+    return outer
+
+
+class PlacementView(_Demo):
+    """FIGURE 10–13: sliders for the desired direction; both routes drawn on top of each other.
+
+    Aircraft: placed by route (a), the FIGURE 11–12 projections plus the roll.
+    Axes triad at the aircraft: route (b)'s columns X (red), Y (green), Z
+    (blue) of EQ 16, the desired unit coordinate system of FIGURE 13; when the
+    routes agree, Z runs along the nose and Y up the tail fin.
+    Orange arrow: the desired nose direction d; purple: its projection onto
+    the y-z plane (FIGURE 11); cyan: d after the x rotation, in the x-z plane
+    (FIGURE 12). The translucent squares are the y-z and x-z planes through
+    the aircraft's position.
+    """
+
+    def __init__(self, heading_deg=40.0, pitch_deg=25.0, roll_deg=0.0, x=1.0):
+        import ipywidgets as W
+        import pyvista as pv
+
+        from .live import LiveView
+        from .widgets import MatrixDisplay, angle_slider
+
+        self.controller = PlacementController(np.radians(heading_deg), np.radians(pitch_deg),
+                                              np.radians(roll_deg), (x, 0.5, 0.0))
+        self.scene, models = _base_scene(azimuth=-50.0, elevation=20.0, distance=10.0)
+        s = self.scene
+        s.add_mesh(models.colored(pv.Plane(direction=(1, 0, 0), i_size=4, j_size=4), (150, 90, 200)),
+                   name="yz_plane", opacity=0.1)
+        s.add_mesh(models.colored(pv.Plane(direction=(0, 1, 0), i_size=4, j_size=4), (40, 170, 190)),
+                   name="xz_plane", opacity=0.1)
+        plane = models.aircraft(1.6)
+        s.add_mesh(plane, name="plane")
+        s.add_mesh(models.axes_triad(1.4), name="ghost")  # route (b): its X, Y, Z (FIGURE 13)
+        unit = models.arrow((0, 0, 0), (0, 0, 1), shaft_radius=0.02, tip_radius=0.06,
+                            tip_length=0.12)
+        for name, colour in (("direction", (230, 120, 20)), ("yz", (150, 90, 200)),
+                             ("xz", (40, 170, 190))):
+            s.add_mesh(models.colored(unit, colour), name=name)
+        self.view = LiveView(s)
+        heading = angle_slider("heading", heading_deg, -180, 180, step=5)
+        pitch = angle_slider("pitch", pitch_deg, -90, 90, step=5)
+        roll = angle_slider("roll", roll_deg, -180, 180, step=5)
+        px = W.FloatSlider(value=x, min=-2, max=2, step=0.1, description="position x",
+                           style={"description_width": "70px"}, layout=W.Layout(width="300px"))
+        self.matrix_a = MatrixDisplay(label="M (a)", digits=3)
+        self.matrix_b = MatrixDisplay(label="M (b)", digits=3)
+        self.text = W.HTML()
+
+        def update(heading, pitch, roll, x):
+            c = self.controller
+            c.set(heading=heading, pitch=pitch, roll=roll, x=x)
+            for name, M in c.matrices.items():
+                s.set_matrix(name, M)
+            for name, (start, vec) in c.arrows().items():
+                s.set_matrix(name, arrow_matrix(start, vec))
+                s.set_visible(name, bool(np.linalg.norm(vec) > 1e-6))
+            s.set_matrix("yz_plane", _t.translate(c.position))
+            s.set_matrix("xz_plane", _t.translate(c.position))
+            self.matrix_a.matrix = c.route_a.matrix
+            self.matrix_b.matrix = c.route_b
+            note = f"<br>⚠ {_html.escape(c.note)}" if c.note else ""
+            self.text.value = f"<small>{_html.escape(c.angles_text())}{note}</small>"
+
+        self._finish({"heading": heading, "pitch": pitch, "roll": roll, "x": px}, update,
+                     [self.text])
+        self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b],
+                                                     layout=W.Layout(gap="24px")))

@@ -1,0 +1,294 @@
+"""LiveView: PNG frames of a :class:`Scene` in an ``ipywidgets.Image``, and :func:`connect`.
+
+See the package docstring for the design and for the black-view trap: every
+render runs on the thread that created the scene (the kernel's main thread);
+callbacks arriving on other threads only schedule one coalesced update on the
+main thread's asyncio loop.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import base64
+import logging
+import threading
+import time
+
+
+__all__ = ["LiveView", "connect", "ERRORS", "report_error"]
+
+log = logging.getLogger("graphics_transforms.views")
+
+#: Every exception caught in a widget callback, newest last (tests read it).
+ERRORS: list[BaseException] = []
+_MAX_ERRORS = 200
+
+
+def report_error(exc: BaseException, status=None, where: str = "update") -> str:
+    """Log ``exc``, keep it in :data:`ERRORS`, show a one-line message in ``status``."""
+    ERRORS.append(exc)
+    del ERRORS[:-_MAX_ERRORS]
+    log.warning("%s failed: %s: %s", where, type(exc).__name__, exc)
+    msg = f"{type(exc).__name__}: {exc}"
+    if len(msg) > 160:
+        msg = msg[:157] + "..."
+    if status is not None:
+        try:
+            status.error(msg)
+        except Exception:  # pragma: no cover - never let the status line raise
+            pass
+    return msg
+
+
+def _main_loop(loop=None):
+    if loop is not None:
+        return loop
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+class LiveView:
+    """A live, mouse-orbitable picture of a :class:`Scene`.
+
+    Parameters
+    ----------
+    scene : Scene
+    orbit : bool
+        Mouse drag orbits the camera (azimuth / elevation), the wheel zooms,
+        double-click goes back to the home view (needs ``ipyevents``).
+    loop : asyncio loop, optional
+        The main thread's loop; default the loop running the cell that creates
+        the view (a Jupyter kernel always has one).
+
+    Attributes
+    ----------
+    image : ipywidgets.Image
+        The widget (CSS class ``gt-view3d``).
+    status : StatusLine
+        One-line messages (errors of callbacks) shown under the view.
+    frames_pushed : int
+        How many frames were sent to :attr:`image`.
+    last_update_s : float
+        Kernel-side seconds of the last update (callbacks + render + push).
+    """
+
+    def __init__(self, scene, orbit: bool = True, loop=None):
+        import ipywidgets as W
+
+        from .widgets import StatusLine
+
+        self.scene = scene
+        self.thread = scene.thread
+        self._loop = _main_loop(loop)
+        self._lock = threading.Lock()
+        self._tasks: dict = {}
+        self._scheduled = False
+        self._dirty = False
+        self.frames_pushed = 0
+        self.last_update_s = 0.0
+        self.status = StatusLine()
+        w, h = scene.size
+        self.image = W.Image(value=scene.render(), format="png", width=w, height=h,
+                             layout=W.Layout(width=f"{w}px", height=f"{h}px",
+                                             object_fit="contain", flex="0 0 auto"))
+        self.image.add_class("gt-view3d")
+        self.frames_pushed = 1
+        self._drag = None
+        self.events = []
+        if orbit:
+            self._attach_orbit()
+
+    # -- scheduling (the black-view trap) ----------------------------------
+    def on_render_thread(self) -> bool:
+        return threading.get_ident() == self.thread
+
+    def request(self, task=None, key=None) -> None:
+        """Run ``task()`` (optional) and then push one new frame, on the render thread.
+
+        On the render thread this happens now. From any other thread the task is
+        recorded (a newer task with the same ``key`` replaces an older one) and
+        one flush is scheduled with ``loop.call_soon_threadsafe``; requests that
+        arrive before it runs coalesce into it.
+        """
+        if key is None:
+            key = id(task)
+        with self._lock:
+            if task is not None:
+                self._tasks[key] = task
+            self._dirty = True
+            if self.on_render_thread():
+                schedule = False
+            elif self._scheduled:
+                return
+            else:
+                schedule = self._loop is not None
+                self._scheduled = schedule
+        if self.on_render_thread():
+            self.flush()
+        elif schedule:
+            try:
+                self._loop.call_soon_threadsafe(self.flush)
+            except RuntimeError as exc:  # loop closed
+                with self._lock:
+                    self._scheduled = False
+                report_error(exc, self.status, "scheduling a render")
+        else:
+            log.warning("LiveView: no main-thread loop; the update waits for the next "
+                        "change made on the main thread")
+
+    def flush(self) -> None:
+        """Run pending tasks and push one frame (render thread only)."""
+        if not self.on_render_thread():
+            raise RuntimeError("LiveView.flush() must run on the thread that created the scene")
+        with self._lock:
+            tasks = list(self._tasks.values())
+            self._tasks.clear()
+            dirty = self._dirty
+            self._dirty = False
+            self._scheduled = False
+        if not dirty:
+            return
+        t0 = time.perf_counter()
+        for task in tasks:
+            try:
+                task()
+            except Exception as exc:
+                report_error(exc, self.status)
+        try:
+            png = self.scene.render()
+        except Exception as exc:  # pragma: no cover - VTK failure
+            report_error(exc, self.status, "render")
+            return
+        self.image.value = png
+        self.frames_pushed += 1
+        self.last_update_s = time.perf_counter() - t0
+
+    def refresh(self) -> None:
+        """Push a new frame now (or soon, from another thread)."""
+        self.request(None, key="refresh")
+
+    # -- mouse orbit -------------------------------------------------------
+    def _attach_orbit(self) -> None:
+        try:
+            from ipyevents import Event
+        except ImportError:  # pragma: no cover - ipyevents is a notebook dependency
+            return
+        clicks = Event(source=self.image, watched_events=["mousedown", "mouseup", "mouseleave", "dblclick"],
+                       prevent_default_action=True)
+        moves = Event(source=self.image, watched_events=["mousemove", "wheel"],
+                      prevent_default_action=True, wait=25, throttle_or_debounce="throttle")
+        clicks.on_dom_event(self.handle_event)
+        moves.on_dom_event(self.handle_event)
+        self.events = [clicks, moves]
+
+    #: Degrees of orbit per pixel of drag.
+    DEG_PER_PIXEL = 0.5
+
+    def handle_event(self, event: dict) -> None:
+        """ipyevents callback: drag = orbit, wheel = zoom, double-click = home view."""
+        try:
+            kind = event.get("type")
+            x, y = event.get("relativeX"), event.get("relativeY")
+            if kind == "mousedown":
+                self._drag = (x, y) if x is not None else None
+            elif kind in ("mouseup", "mouseleave"):
+                self._drag = None
+            elif kind == "mousemove":
+                if not (int(event.get("buttons") or 0) & 1) or self._drag is None or x is None:
+                    self._drag = (x, y) if (int(event.get("buttons") or 0) & 1) else None
+                    return
+                dx, dy = float(x) - self._drag[0], float(y) - self._drag[1]
+                self._drag = (x, y)
+                k = self.DEG_PER_PIXEL
+                self.request(lambda: self.scene.orbit(d_azimuth=-dx * k, d_elevation=dy * k),
+                             key=("orbit", self._next_key()))
+            elif kind == "wheel":
+                dy = float(event.get("deltaY") or 0.0)
+                if dy:
+                    f = 1.1 if dy < 0 else 1 / 1.1
+                    self.request(lambda: self.scene.orbit(zoom=f), key=("zoom", self._next_key()))
+            elif kind == "dblclick":
+                self.request(self.scene.reset_camera, key="home")
+        except Exception as exc:
+            report_error(exc, self.status, "mouse")
+
+    _counter = 0
+
+    def _next_key(self) -> int:
+        # orbit deltas accumulate (each one must run), so they get distinct keys
+        LiveView._counter += 1
+        return LiveView._counter
+
+    # -- display -----------------------------------------------------------
+    def png_base64(self) -> str:
+        return base64.b64encode(self.image.value).decode("ascii")
+
+    def _repr_mimebundle_(self, **kwargs):
+        from .widgets import layout
+
+        return layout(self, [])._repr_mimebundle_(**kwargs)
+
+    def __repr__(self) -> str:
+        w, h = self.scene.size
+        return f"LiveView({w}x{h}, actors={sorted(self.scene.actors)})"
+
+
+def _value(widget):
+    return getattr(widget, "radians", widget.value)
+
+
+def connect(controls, callback, view: LiveView | None = None, status=None,
+            run_now: bool = True):
+    """Call ``callback(**values)`` whenever one of ``controls`` changes, then redraw.
+
+    Parameters
+    ----------
+    controls : dict[str, ipywidgets.ValueWidget]
+        Keyword name -> widget. An :class:`AngleSlider` passes its value in
+        **radians** (the UI shows degrees); other widgets pass ``.value``.
+    callback : callable
+        ``callback(**values)``; it updates controllers, the scene's matrices
+        and displays. Keep it small and don't print in it.
+    view : LiveView, optional
+        Redrawn after each callback, and the callback runs on its render (main)
+        thread; changes that arrive on other threads (JupyterLab's widget
+        subshell) coalesce into one update with the newest values.
+    status : StatusLine, optional
+        Where an exception of ``callback`` is shown as one short line (never a
+        traceback); default ``view.status``.
+    run_now : bool
+        Call ``callback`` once now so the scene matches the initial values.
+
+    Returns
+    -------
+    callable
+        ``update()``: runs the callback with the current values (and redraws).
+    """
+    if not isinstance(controls, dict) or not controls:
+        raise ValueError(f"expected controls as a non-empty dict name -> widget, got {controls!r}")
+    status = status if status is not None else (view.status if view is not None else None)
+
+    def run():
+        values = {name: _value(w) for name, w in controls.items()}
+        try:
+            callback(**values)
+        except Exception as exc:
+            report_error(exc, status)
+        else:
+            if status is not None and status.is_error:
+                status.clear()
+
+    def update(change=None):
+        if view is None:
+            run()
+        else:
+            view.request(run, key=id(run))
+
+    for w in controls.values():
+        w.observe(update, names="value")
+    if run_now:
+        update()
+    return update
+

@@ -1,0 +1,224 @@
+"""A pyvista scene with named actors that 4x4 matrices move in place."""
+
+from __future__ import annotations
+
+import io
+import threading
+
+import numpy as np
+
+from ._env import default_size, ensure_setup
+
+__all__ = ["Scene", "check_matrix", "encode_png"]
+
+
+def check_matrix(M, name: str = "matrix") -> np.ndarray:
+    """A finite float 4x4 array (a 3x3 one is embedded as the rotation block)."""
+    try:
+        a = np.asarray(M, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"expected {name} as a 4x4 array of numbers, got {type(M).__name__}") from exc
+    if a.shape == (3, 3):
+        b = np.eye(4)
+        b[:3, :3] = a
+        a = b
+    if a.shape != (4, 4):
+        raise ValueError(f"expected {name} of shape (4, 4), got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"expected finite values in {name}, got {a[~np.isfinite(a)][0]} "
+                         "(no NaN or inf may reach the scene)")
+    return a
+
+
+def encode_png(img: np.ndarray, compress_level: int = 1) -> bytes:
+    """PNG bytes of an ``(h, w, 3|4)`` uint8 image (Pillow, fast compression).
+
+    Measured here at 480x360: Pillow level 1 about 3.5 ms, vtkPNGWriter to memory
+    about 20 ms, so Pillow it is (pyvista depends on it anyway).
+    """
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(img).save(buf, format="PNG", compress_level=compress_level)
+    return buf.getvalue()
+
+
+class Scene:
+    """One off-screen ``pyvista.Plotter`` and its named actors.
+
+    Parameters
+    ----------
+    size : (int, int), optional
+        Window (frame) size in pixels; default the size given to :func:`setup`.
+    azimuth, elevation : float
+        Initial orbit of the camera about the focal point, degrees
+        (azimuth about world +y, 0 = camera on +z; elevation above the xz plane).
+    distance : float, optional
+        Camera distance; default fits every actor's bounds at the first render.
+    focal_point : array_like, shape (3,)
+
+    Notes
+    -----
+    Meshes are added once (``add_mesh(..., name=...)``); each frame only
+    changes ``actor.user_matrix`` (:meth:`set_matrix`), pyvista's pattern for
+    fast updates. The camera up vector is world +y.
+    """
+
+    def __init__(self, size=None, azimuth: float = -35.0, elevation: float = 25.0,
+                 distance: float | None = None, focal_point=(0.0, 0.0, 0.0)):
+        ensure_setup()
+        import pyvista as pv
+
+        self.size = tuple(int(v) for v in (size or default_size()))
+        self.plotter = pv.Plotter(off_screen=True, window_size=list(self.size))
+        self.actors: dict[str, object] = {}
+        self.matrices: dict[str, np.ndarray] = {}
+        self.thread = threading.get_ident()  # the thread that owns the GL context
+        self.home = dict(azimuth=float(azimuth), elevation=float(elevation),
+                         distance=None if distance is None else float(distance),
+                         focal_point=np.asarray(focal_point, dtype=float))
+        self._orbit = dict(self.home)
+        self._lock = threading.RLock()
+        self.frames = 0
+
+    # -- actors -----------------------------------------------------------
+    def add_mesh(self, mesh, name: str, matrix=None, color=None, **kwargs):
+        """Add (or replace) the actor ``name``; returns the actor.
+
+        A mesh with a cell array ``"rgb"`` (all of :mod:`.models`) is drawn in
+        those colours unless ``color`` is given. Extra keywords go to
+        ``pyvista.Plotter.add_mesh``.
+        """
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"expected a non-empty actor name, got {name!r}")
+        opts = dict(smooth_shading=True, show_scalar_bar=False, reset_camera=False)
+        if color is None and "rgb" in mesh.cell_data and "scalars" not in kwargs:
+            opts.update(scalars="rgb", rgb=True, preference="cell")
+        elif color is not None:
+            opts["color"] = color
+        if getattr(mesh, "n_lines", 0) and getattr(mesh, "n_cells", 0) == mesh.n_lines:
+            opts.update(line_width=2, smooth_shading=False)  # a wireframe model
+        opts.update(kwargs)
+        with self._lock:
+            actor = self.plotter.add_mesh(mesh, name=name, **opts)
+            self.actors[name] = actor
+            self.set_matrix(name, np.eye(4) if matrix is None else matrix)
+        return actor
+
+    def add_meshes(self, meshes: dict, prefix: str = "", **kwargs) -> dict:
+        """Add every ``{name: mesh}`` of a dict (e.g. ``models.gimbal_rings()``)."""
+        return {k: self.add_mesh(m, name=prefix + k, **kwargs) for k, m in meshes.items()}
+
+    def _actor(self, name):
+        try:
+            return self.actors[name]
+        except KeyError:
+            raise ValueError(f"expected an actor name among {sorted(self.actors)}, got {name!r}") from None
+
+    def set_matrix(self, name: str, M) -> None:
+        """Place actor ``name`` with the 4x4 matrix ``M`` (object -> world, ``P' = M P``).
+
+        Raises ``ValueError`` for a wrong shape or any NaN / inf: nothing
+        non-finite reaches VTK.
+        """
+        actor = self._actor(name)
+        a = check_matrix(M, f"the matrix for {name!r}")
+        with self._lock:
+            actor.user_matrix = a
+            self.matrices[name] = a
+
+    def matrix(self, name: str) -> np.ndarray:
+        """The matrix actor ``name`` currently has (read back from VTK)."""
+        return np.array(self._actor(name).user_matrix, dtype=float)
+
+    def set_visible(self, name: str, visible: bool = True) -> None:
+        self._actor(name).SetVisibility(bool(visible))
+
+    def remove(self, name: str) -> None:
+        actor = self._actor(name)
+        with self._lock:
+            self.plotter.remove_actor(actor)
+            del self.actors[name]
+            self.matrices.pop(name, None)
+
+    # -- camera -----------------------------------------------------------
+    def _fit_distance(self) -> float:
+        b = np.array(self.plotter.bounds, dtype=float).reshape(3, 2)
+        if not np.all(np.isfinite(b)) or np.any(b[:, 1] < b[:, 0]):
+            return 6.0
+        f = self._orbit["focal_point"]
+        corners = np.array(np.meshgrid(*b)).reshape(3, -1).T
+        radius = float(np.linalg.norm(corners - f, axis=1).max())
+        view_angle = np.radians(self.plotter.camera.view_angle)
+        return max(radius, 0.5) / np.sin(view_angle / 2) * 0.72
+
+    def orbit(self, azimuth: float | None = None, elevation: float | None = None,
+              distance: float | None = None, d_azimuth: float = 0.0, d_elevation: float = 0.0,
+              zoom: float = 1.0) -> None:
+        """Set or change the camera orbit (degrees); elevation is clamped to +-89."""
+        o = self._orbit
+        vals = [v for v in (azimuth, elevation, distance, d_azimuth, d_elevation, zoom) if v is not None]
+        if not all(np.isfinite(float(v)) for v in vals):
+            raise ValueError(f"expected finite camera values, got {vals}")
+        if azimuth is not None:
+            o["azimuth"] = float(azimuth)
+        if elevation is not None:
+            o["elevation"] = float(elevation)
+        if distance is not None:
+            o["distance"] = float(distance)
+        o["azimuth"] = (o["azimuth"] + float(d_azimuth) + 180.0) % 360.0 - 180.0
+        o["elevation"] = float(np.clip(o["elevation"] + float(d_elevation), -89.0, 89.0))
+        if zoom != 1.0:
+            if o["distance"] is None:
+                o["distance"] = self._fit_distance()
+            o["distance"] = float(np.clip(o["distance"] / float(zoom), 0.5, 500.0))
+
+    def reset_camera(self) -> None:
+        """Back to the home orbit given at construction."""
+        self._orbit = dict(self.home)
+
+    def _apply_camera(self) -> None:
+        o = self._orbit
+        if o["distance"] is None:
+            o["distance"] = self.home["distance"] = self._fit_distance()
+        az, el = np.radians(o["azimuth"]), np.radians(o["elevation"])
+        f = o["focal_point"]
+        offset = o["distance"] * np.array([np.sin(az) * np.cos(el), np.sin(el), np.cos(az) * np.cos(el)])
+        cam = self.plotter.camera
+        cam.focal_point = tuple(f)
+        cam.position = tuple(f + offset)
+        cam.up = (0.0, 1.0, 0.0)
+        self.plotter.renderer.ResetCameraClippingRange()
+
+    @property
+    def camera_state(self) -> dict:
+        o = self._orbit
+        return {"azimuth": o["azimuth"], "elevation": o["elevation"], "distance": o["distance"]}
+
+    # -- frames -----------------------------------------------------------
+    def frame(self) -> np.ndarray:
+        """Render now and return the image, shape ``(h, w, 3)`` uint8.
+
+        Must run on the thread that created the scene (VTK's EGL window renders
+        correctly only there; see the black-view trap in the package docstring).
+        """
+        if threading.get_ident() != self.thread:
+            raise RuntimeError(
+                "Scene.frame() called from another thread; VTK renders only on the "
+                "thread that created the scene (use LiveView, which hands renders "
+                "to the main thread)")
+        with self._lock:
+            self._apply_camera()
+            # screenshot() renders only the very first time; render explicitly
+            if not self.plotter._first_time:
+                self.plotter.render_window.Render()
+            img = self.plotter.screenshot(return_img=True)
+            self.frames += 1
+        return img
+
+    def render(self) -> bytes:
+        """Render now and return the frame as PNG bytes."""
+        return encode_png(self.frame())
+
+    def close(self) -> None:
+        self.plotter.close()

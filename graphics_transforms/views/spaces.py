@@ -1,0 +1,656 @@
+"""Controller, scene actors, figures and checkers for notebook 01 (spaces, FIGURE 7–9).
+
+GUIDE §5 pattern: :class:`SpacesController` holds the state of the notebook's
+live demo (the aircraft's object → world matrix, the camera's EYE / COI / up
+hint / field of view / near / far, and a picked pixel) and does all the math
+through the core (:mod:`graphics_transforms.pipeline`,
+:mod:`graphics_transforms.camera`). The widgets only call
+:meth:`SpacesController.set`; :class:`WorldActors` copies the controller's
+matrices into a :class:`~graphics_transforms.views.Scene` (the world view of
+FIGURE 7); :class:`ImagePanel` draws what the camera sees twice: the package's
+own projection (matplotlib) beside pyvista's render from the same camera
+(:class:`CameraRender`).
+
+Degenerate slider positions (EYE on COI, looking straight along the up hint,
+near ≥ far) never raise and never put a NaN into a scene: the controller keeps
+its last valid state and says why in :attr:`SpacesController.note`.
+
+Also here: :func:`pipeline_diagram` (FIGURE 8 with a vertex's coordinates at
+every stage) and the exercise checkers of notebook 01.
+"""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+
+from .. import camera as _cam
+from .. import pipeline as _pl
+from .. import transforms as _t
+from ..exercises import NEGATION_MSG, Feedback, check_array
+
+__all__ = [
+    "UP_HINTS",
+    "SpacesController",
+    "CameraRender",
+    "ImagePanel",
+    "WorldActors",
+    "SpacesPanel",
+    "spaces_layout",
+    "mesh_arrays",
+    "pipeline_diagram",
+    "check_camera_frame",
+    "check_pixel",
+    "check_object_direction",
+]
+
+#: Up hints offered by the notebook's dropdown (label -> vector).
+UP_HINTS = {
+    "+y (EQ 1)": (0.0, 1.0, 0.0),
+    "+z": (0.0, 0.0, 1.0),
+    "-z": (0.0, 0.0, -1.0),
+    "+x": (1.0, 0.0, 0.0),
+}
+
+
+def mesh_arrays(mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(vertices (V, 3), faces (F, 3), rgb (F, 3) uint8)`` of a triangulated pyvista mesh."""
+    m = mesh.triangulate()
+    faces = np.asarray(m.regular_faces, dtype=np.int64)
+    if "rgb" in m.cell_data:
+        rgb = np.asarray(m.cell_data["rgb"], dtype=np.uint8)
+    else:
+        rgb = np.full((len(faces), 3), 200, dtype=np.uint8)
+    return np.asarray(m.points, dtype=float), faces, rgb
+
+
+def _vec3(v, name) -> tuple[float, float, float]:
+    a = np.asarray(v, dtype=float).ravel()
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"expected {name} as 3 finite numbers, got {v!r}")
+    return tuple(float(x) for x in a)
+
+
+class SpacesController:
+    """The state of notebook 01's demo and everything computed from it.
+
+    Parameters
+    ----------
+    vertices, faces : array_like, shapes (V, 3) and (F, 3)
+        The object (object space), e.g. from :func:`mesh_arrays`.
+    model : array_like, shape (4, 4)
+        Object → world matrix of the object (FIGURE 7).
+    size : (int, int)
+        Image width and height in pixels.
+    eye, coi, up : 3-vectors
+        Camera (EQ 1).
+    fov : float
+        Vertical field of view, **radians**.
+    near, far : float
+        Clipping distances.
+    pixel : (int, int), optional
+        Column and row of the picked pixel (default: the centre); the ray goes
+        through its centre ``(col + 0.5, row + 0.5)``.
+
+    Attributes
+    ----------
+    params : dict
+        The last **valid** state.
+    note : str
+        ``""`` when the last :meth:`set` was valid, otherwise why it was not
+        (the package's ``ValueError`` message); the state then stays as it was.
+    view, proj, viewport, camera_to_world : ndarray (4, 4)
+        ``V`` (world → eye), ``P`` (eye → clip), viewport (NDC → pixels), ``V⁻¹``.
+    frame : (u, v, w)
+        The camera frame (EQ 1, corrected).
+    projection : Projection
+        The object's vertices through the whole pipeline.
+    ray : dict
+        ``eye``, ``world``, ``object`` (each ``(origin, direction)``), ``hit``
+        (a :class:`~graphics_transforms.pipeline.RayHit` in object space),
+        ``hit_world`` (3-vector or None), ``length`` (world length to draw).
+    """
+
+    def __init__(self, vertices, faces, model=None, size=(320, 240), eye=(6.0, 4.0, 9.0),
+                 coi=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0), fov=np.radians(40.0), near=2.0,
+                 far=16.0, pixel=None):
+        self.vertices = np.asarray(vertices, dtype=float)
+        self.faces = np.asarray(faces, dtype=np.int64)
+        self.model = np.eye(4) if model is None else np.asarray(model, dtype=float)
+        w, h = (int(size[0]), int(size[1]))
+        if w <= 0 or h <= 0:
+            raise ValueError(f"expected a positive image size, got {size!r}")
+        self.size = (w, h)
+        self.model_inv = np.linalg.inv(self.model)
+        self.world_vertices = _t.transform_points(self.model, self.vertices)
+        self.note = ""
+        self.params: dict = {}
+        pixel = (w // 2, h // 2) if pixel is None else pixel
+        state = dict(eye=_vec3(eye, "eye"), coi=_vec3(coi, "coi"), up=_vec3(up, "up"),
+                     fov=float(fov), near=float(near), far=float(far),
+                     pixel=(int(pixel[0]), int(pixel[1])))
+        self._install(state, self._compute(state))  # invalid defaults: raise now
+
+    # -- state ---------------------------------------------------------------
+    def set(self, **changes) -> bool:
+        """Change some of ``eye, coi, up, fov, near, far, pixel``; True if valid.
+
+        Also accepts ``eye_x, eye_y, eye_z, coi_x, coi_y, coi_z, px, py`` (what
+        the sliders give). An invalid combination leaves the state unchanged
+        and puts the reason in :attr:`note` (no exception).
+        """
+        new = dict(self.params)
+        eye, coi, pix = list(new["eye"]), list(new["coi"]), list(new["pixel"])
+        for key, value in changes.items():
+            if key in ("eye", "coi"):
+                (eye if key == "eye" else coi)[:] = _vec3(value, key)
+            elif key == "up":
+                new["up"] = _vec3(value, key)
+            elif key in ("fov", "near", "far"):
+                new[key] = float(value)
+            elif key == "pixel":
+                pix = [int(round(float(value[0]))), int(round(float(value[1])))]
+            elif key[:4] in ("eye_", "coi_") and key[4:] in ("x", "y", "z"):
+                (eye if key[:3] == "eye" else coi)["xyz".index(key[4:])] = float(value)
+            elif key in ("px", "py"):
+                pix["xy".index(key[1])] = int(round(float(value)))
+            else:
+                raise ValueError(f"expected parameters among eye, coi, up, fov, near, far, pixel, "
+                                 f"eye_x..coi_z, px, py; got {key!r}")
+        new["eye"], new["coi"] = _vec3(eye, "eye"), _vec3(coi, "coi")
+        w, h = self.size
+        new["pixel"] = (int(np.clip(pix[0], 0, w - 1)), int(np.clip(pix[1], 0, h - 1)))
+        try:
+            computed = self._compute(new)
+        except ValueError as exc:
+            self.note = str(exc)
+            return False
+        self._install(new, computed)
+        self.note = ""
+        return True
+
+    def _compute(self, s: dict) -> dict:
+        V = _pl.view_matrix(s["eye"], s["coi"], s["up"])  # raises on the degenerate cases
+        P = _pl.perspective_matrix(s["fov"], self.size[0] / self.size[1], s["near"], s["far"])
+        Wv = _pl.viewport_matrix(*self.size)
+        frame = _cam.camera_frame(s["eye"], s["coi"], s["up"])
+        C = np.linalg.inv(V)
+        proj = _pl.project_points(self.world_vertices, V, P, Wv)
+        px, py = s["pixel"][0] + 0.5, s["pixel"][1] + 0.5
+        o_e, d_e = _pl.ray_from_pixel(px, py, P, Wv)  # FIGURE 9: eye space
+        o_w, d_w = _pl.ray_to_space(C, o_e, d_e)  # eye -> world: V^-1
+        o_o, d_o = _pl.ray_to_space(self.model_inv, o_w, d_w)  # world -> object: M^-1
+        hit = _pl.ray_mesh_intersect(o_o, d_o, self.vertices, self.faces)
+        hit_world = _t.transform_points(self.model, hit.point) if hit else None
+        length = float(np.linalg.norm(hit_world - o_w)) if hit else s["far"] / abs(d_e[2])
+        ray = dict(eye=(o_e, d_e), world=(o_w, d_w), object=(o_o, d_o), hit=hit,
+                   hit_world=hit_world, length=length, pixel_center=(px, py))
+        return dict(view=V, proj=P, viewport=Wv, frame=frame, camera_to_world=C,
+                    projection=proj, ray=ray)
+
+    def _install(self, state: dict, computed: dict) -> None:
+        self.params = state
+        for k, v in computed.items():
+            setattr(self, k, v)
+
+    # -- conveniences ----------------------------------------------------------
+    @property
+    def eye(self) -> np.ndarray:
+        return np.array(self.params["eye"])
+
+    @property
+    def coi(self) -> np.ndarray:
+        return np.array(self.params["coi"])
+
+    def trace(self, point_object) -> dict:
+        """One object-space point through every space of FIGURE 8 (a dict of arrays)."""
+        p = np.asarray(point_object, dtype=float)
+        world = _t.transform_points(self.model, p)
+        pr = _pl.project_points(world, self.view, self.proj, self.viewport)
+        return {"object": p, "world": world, "eye": pr.eye, "clip": pr.clip, "ndc": pr.ndc,
+                "pixel": pr.pixels, "depth": pr.depth, "in_front": bool(pr.in_front),
+                "in_frustum": bool(pr.in_frustum)}
+
+    def summary(self) -> str:
+        """One line about the camera and the picked pixel's ray (for a status line)."""
+        hit = self.ray["hit"]
+        px, py = self.params["pixel"]
+        what = (f"hits triangle {int(hit.triangle)} at t = {float(hit.t):.2f}" if hit
+                else "misses the aircraft")
+        f = np.degrees(self.params["fov"])
+        return (f"fov {f:.0f}°, near {self.params['near']:.1f}, far {self.params['far']:.1f}; "
+                f"ray through pixel ({px}, {py}) {what}")
+
+
+# --------------------------------------------------------------------------- pyvista side
+class CameraRender:
+    """pyvista's picture of the object from the controller's camera (same EYE, COI, fov...).
+
+    An off-screen ``pyvista.Plotter`` of the controller's image size; create it
+    and call :meth:`image` on the kernel's main thread (a callback wired with
+    ``views.connect`` runs there).
+    """
+
+    def __init__(self, mesh, controller: SpacesController, background="white"):
+        from ._env import ensure_setup
+
+        ensure_setup()
+        import pyvista as pv
+
+        self.ctl = controller
+        self.plotter = pv.Plotter(off_screen=True, window_size=list(controller.size))
+        self.plotter.set_background(background)
+        opts = dict(show_scalar_bar=False, reset_camera=False, smooth_shading=False)
+        if "rgb" in mesh.cell_data:
+            opts.update(scalars="rgb", rgb=True, preference="cell")
+        self.actor = self.plotter.add_mesh(mesh, **opts)
+        self.actor.user_matrix = controller.model
+
+    def image(self) -> np.ndarray:
+        """Render with the controller's camera; ``(h, w, 3)`` uint8."""
+        p = self.ctl.params
+        cam = self.plotter.camera
+        cam.position = p["eye"]
+        cam.focal_point = p["coi"]
+        cam.up = p["up"]  # VTK orthogonalises it, as camera_frame does
+        cam.view_angle = float(np.degrees(p["fov"]))  # vertical angle, degrees
+        cam.clipping_range = (p["near"], p["far"])
+        return self.plotter.screenshot(return_img=True)
+
+    def close(self) -> None:
+        self.plotter.close()
+
+
+class WorldActors:
+    """The world view of FIGURE 7 in a :class:`Scene`: object, eye, COI, frame, frustum, ray.
+
+    Actors (all placed with 4x4 matrices): ``plane`` (object → world matrix),
+    ``world_axes``, ``camera`` (u red, v green, w blue arrows at the eye, drawn
+    in eye space and placed with ``V⁻¹``), ``frustum`` and ``planes`` (near and
+    far plane, also in eye space), ``coi``, ``ray`` and ``hit``.
+    """
+
+    def __init__(self, scene, mesh, controller: SpacesController, frame_scale: float = 1.5):
+        import pyvista as pv
+
+        from . import models
+
+        self.scene, self.ctl, self.pv, self.models = scene, controller, pv, models
+        self._shape = None
+        scene.add_mesh(mesh, name="plane", matrix=controller.model)
+        scene.add_mesh(models.axes_triad(1.5), name="world_axes")
+        s = float(frame_scale)
+        cam = [models.arrow((0, 0, 0), (s, 0, 0), "x"), models.arrow((0, 0, 0), (0, s, 0), "y"),
+               models.arrow((0, 0, 0), (0, 0, -s), "z"),  # w = view direction = eye-space -z
+               models.colored(pv.Sphere(radius=0.18, center=(0, 0, 0)), (40, 40, 40))]
+        merged = cam[0]
+        for m in cam[1:]:
+            merged = merged.merge(m, merge_points=False)
+        scene.add_mesh(merged, name="camera")
+        scene.add_mesh(models.colored(pv.Sphere(radius=0.15), (230, 120, 20)), name="coi")
+        scene.add_mesh(models.colored(pv.Sphere(radius=0.12), (220, 20, 60)), name="hit")
+        self.update()
+
+    def _frustum(self) -> None:
+        p = self.ctl.params
+        shape = (p["fov"], p["near"], p["far"])
+        if shape == self._shape:
+            return
+        aspect = self.ctl.size[0] / self.ctl.size[1]
+        edges = self.models.camera_frustum((0, 0, 0), (0, 0, -1), p["fov"], p["near"], p["far"],
+                                           aspect=aspect)
+        self.scene.add_mesh(edges, name="frustum")
+        c = _pl.frustum_corners(self.ctl.proj)  # eye space, near then far
+        quads = self.pv.PolyData(c, faces=np.array([4, 0, 1, 2, 3, 4, 4, 5, 6, 7]))
+        self.scene.add_mesh(self.models.colored(quads, "frustum"), name="planes", opacity=0.18,
+                            smooth_shading=False)
+        self._shape = shape
+
+    def update(self) -> None:
+        """Copy the controller's current state into the scene (finite by construction)."""
+        ctl, sc = self.ctl, self.scene
+        self._frustum()
+        C = ctl.camera_to_world
+        for name in ("camera", "frustum", "planes"):
+            sc.set_matrix(name, C)
+        sc.set_matrix("coi", _t.translate(*ctl.params["coi"]))
+        o_e, d_e = ctl.ray["eye"]
+        line = self.pv.Line(tuple(o_e), tuple(o_e + d_e * ctl.ray["length"] / np.linalg.norm(d_e)))
+        sc.add_mesh(line, name="ray", matrix=C, color="crimson", line_width=3)
+        if ctl.ray["hit_world"] is not None:
+            sc.set_matrix("hit", _t.translate(*ctl.ray["hit_world"]))
+            sc.set_visible("hit", True)
+        else:
+            sc.set_visible("hit", False)
+
+
+# --------------------------------------------------------------------------- matplotlib side
+def _new_figure(w_in: float, h_in: float, dpi: int = 100):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(w_in, h_in), dpi=dpi)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _shade(ctl: SpacesController, rgb: np.ndarray) -> np.ndarray:
+    """Flat colours with a head-light: brightness |n · view direction| (eye space)."""
+    eye_pts = ctl.projection.eye[ctl.faces]  # (F, 3, 3)
+    n = np.cross(eye_pts[:, 1] - eye_pts[:, 0], eye_pts[:, 2] - eye_pts[:, 0])
+    nn = np.linalg.norm(n, axis=-1)
+    centre = eye_pts.mean(axis=1)
+    cn = np.linalg.norm(centre, axis=-1)
+    ok = (nn > 1e-12) & (cn > 1e-12)
+    lam = np.where(ok, np.abs(np.sum(n * centre, -1)) / np.where(ok, nn * cn, 1.0), 0.6)
+    return np.clip(rgb / 255.0 * (0.35 + 0.65 * lam[:, None]), 0, 1)
+
+
+class ImagePanel:
+    """What the camera sees, twice: the package's pipeline (left) and pyvista (right).
+
+    Left: every triangle whose three vertices lie inside the near/far range is
+    projected with :func:`~graphics_transforms.pipeline.project_points` (the
+    perspective divide) and painted far-to-near (painter's algorithm) with
+    matplotlib; y points **down** as in the pixel convention. Right: the
+    :class:`CameraRender` image on the same pixel axes. The picked pixel is
+    marked on both.
+
+    Attributes
+    ----------
+    widget : ipywidgets.Image
+        The PNG of the figure (updated by :meth:`update`).
+    """
+
+    def __init__(self, controller: SpacesController, rgb, render: CameraRender | None = None,
+                 dpi: int = 80):
+        self.ctl, self.render = controller, render
+        self.rgb = np.asarray(rgb, dtype=float)
+        w, h = controller.size
+        n = 2 if render is not None else 1
+        self.fig = _new_figure(n * w / dpi + 0.2 * n, h / dpi + 0.55, dpi)
+        self.axes = self.fig.subplots(1, n, squeeze=False)[0]
+        self.fig.subplots_adjust(left=0.02, right=0.98, top=0.86, bottom=0.03, wspace=0.06)
+        from matplotlib.collections import PolyCollection
+
+        ax = self.axes[0]
+        self.polys = PolyCollection([], edgecolors="none", antialiased=False)
+        ax.add_collection(self.polys)
+        ax.set_title("package pipeline (matplotlib)", fontsize=9)
+        self.marks = []
+        self.img = None
+        if render is not None:
+            self.img = self.axes[1].imshow(np.zeros((h, w, 3), np.uint8), extent=(0, w, h, 0),
+                                           interpolation="nearest")
+            self.axes[1].set_title("pyvista render, same camera", fontsize=9)
+        for ax in self.axes:
+            ax.set_xlim(0, w)
+            ax.set_ylim(h, 0)  # y down: row 0 at the top
+            ax.set_aspect("equal")
+            ax.set_facecolor("white")
+            ax.set_xticks([0, w // 2, w])
+            ax.set_yticks([0, h // 2, h])
+            ax.tick_params(labelsize=7, length=2, pad=1)
+            self.marks.append(ax.plot([], [], "+", color="crimson", ms=14, mew=1.6)[0])
+        self._widget = None
+        self.update()
+
+    def update(self) -> None:
+        """Redraw from the controller (and re-render pyvista's view)."""
+        ctl = self.ctl
+        pr = ctl.projection
+        f = ctl.faces
+        depth = pr.depth[f]  # (F, 3), NaN behind the eye
+        keep = np.all(np.isfinite(depth) & (depth >= 0) & (depth <= 1), axis=1)
+        tri = pr.pixels[f[keep]]
+        order = np.argsort(pr.eye[f[keep], 2].mean(axis=1))  # most negative z (farthest) first
+        self.polys.set_verts(list(tri[order]))
+        self.polys.set_facecolors(_shade(ctl, self.rgb)[keep][order])
+        px, py = ctl.ray["pixel_center"]
+        for m in self.marks:
+            m.set_data([px], [py])
+        if self.render is not None:
+            self.img.set_data(self.render.image())
+        if self._widget is not None:
+            self._widget.value = self.png()
+
+    def png(self) -> bytes:
+        buf = io.BytesIO()
+        self.fig.savefig(buf, format="png", dpi=self.fig.dpi)
+        return buf.getvalue()
+
+    @property
+    def widget(self):
+        if self._widget is None:
+            import ipywidgets as W
+
+            self._widget = W.Image(value=self.png(), format="png")
+            self._widget.add_class("gt-image-space")
+        return self._widget
+
+    def _repr_png_(self) -> bytes:
+        return self.png()
+
+
+# --------------------------------------------------------------------------- layout
+def _compose_png(pngs) -> bytes:
+    from PIL import Image
+
+    ims = [Image.open(io.BytesIO(p)).convert("RGB") for p in pngs]
+    w = sum(i.width for i in ims) + 8 * (len(ims) - 1)
+    h = max(i.height for i in ims)
+    out = Image.new("RGB", (w, h), "white")
+    x = 0
+    for i in ims:
+        out.paste(i, (x, 0))
+        x += i.width + 8
+    buf = io.BytesIO()
+    out.save(buf, format="PNG", compress_level=6)
+    return buf.getvalue()
+
+
+def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
+    """World view and image panel side by side, control columns below.
+
+    Returns a :class:`SpacesPanel` (a ``views.Panel``), whose static PNG shows
+    both pictures. Make it the last expression of the cell.
+    """
+    import ipywidgets as W
+
+    from .widgets import Panel
+
+    top = W.HBox([W.VBox([view.image, view.status]), panel.widget],
+                 layout=W.Layout(align_items="flex-start"))
+    cols = [W.VBox(list(c), layout=W.Layout(width="310px", flex="0 0 auto")) for c in control_columns]
+    rows = [top, W.HBox(cols)]
+    if note is not None:
+        rows.append(note)
+    box = W.VBox(rows)
+
+    class _SpacesPanel(Panel):
+        def _repr_mimebundle_(self, **kwargs):
+            data = super()._repr_mimebundle_(**kwargs)
+            import base64
+
+            both = _compose_png([view.image.value, panel.png()])
+            data["image/png"] = base64.b64encode(both).decode("ascii")
+            return data
+
+    out = _SpacesPanel(view, [box], layout=W.Layout(display="flex", flex_flow="column"))
+    out._gt_controls = [w for c in control_columns for w in c]
+    return out
+
+
+SpacesPanel = spaces_layout  # the public name of the layout (a Panel subclass instance)
+
+
+# --------------------------------------------------------------------------- FIGURE 8
+def pipeline_diagram(trace: dict | None = None, digits: int = 2):
+    """FIGURE 8 drawn: the spaces as boxes and the matrices between them.
+
+    With a ``trace`` (from :meth:`SpacesController.trace`) each box also shows the
+    point's coordinates in that space. The lower arrows are FIGURE 9's way
+    back (inverse matrices) used by ray casting.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = _new_figure(10.5, 2.9, 100)
+    ax = fig.add_axes([0, 0, 1, 1])
+    ax.set_xlim(0, 10.5)
+    ax.set_ylim(0, 2.9)
+    ax.axis("off")
+    boxes = [("object space", "object"), ("world space", "world"), ("eye space", "eye"),
+             ("clip space", "clip"), ("NDC", "ndc"), ("image space\n(pixels)", "pixel")]
+    arrows = ["model M\n(FIGURE 7)", "view V\n(EQ 1 frame)", "projection P", "÷ w\n(divide)",
+              "viewport"]
+    back = ["M⁻¹", "V⁻¹", "P⁻¹", "", "viewport⁻¹"]
+    xs = np.arange(len(boxes)) * 1.75 + 0.15
+    bw, bh, y0 = 1.45, 1.25, 1.25
+    for x, (label, key) in zip(xs, boxes):
+        ax.add_patch(_box(x, y0, bw, bh))
+        ax.text(x + bw / 2, y0 + bh - 0.2, label, ha="center", va="top", fontsize=9, weight="bold")
+        if trace is not None:
+            v = np.asarray(trace[key], dtype=float)
+            txt = "\n".join(f"{c} = {0.0 if abs(x_) < 0.5 * 10**-digits else x_:.{digits}f}"
+                            for c, x_ in zip("xyzw", v))
+            ax.text(x + bw / 2, y0 + 0.08, txt, ha="center", va="bottom", fontsize=7.5,
+                    family="monospace")
+    for i, (lab, blab) in enumerate(zip(arrows, back)):
+        x1, x2 = xs[i] + bw, xs[i + 1]
+        ax.annotate("", (x2, y0 + 0.85), (x1, y0 + 0.85),
+                    arrowprops=dict(arrowstyle="->", lw=1.4, color="#1f4e9a"))
+        ax.text((x1 + x2) / 2, y0 + bh + 0.08, lab, ha="center", va="bottom", fontsize=7.5,
+                color="#1f4e9a")
+        if blab:
+            ax.annotate("", (x1, y0 - 0.25), (x2, y0 - 0.25),
+                        arrowprops=dict(arrowstyle="->", lw=1.2, color="#b00020", ls="--"))
+            ax.text((x1 + x2) / 2, y0 - 0.35, blab, ha="center", va="top", fontsize=8,
+                    color="#b00020")
+    ax.text(0.15, 0.25, "FIGURE 8 (blue): a vertex on its way to the screen.   "
+            "FIGURE 9 (red, dashed): a ray through a pixel carried back with the inverses "
+            "(no inverse of the divide: a pixel is a whole line of points).", fontsize=8)
+    return fig
+
+
+def _box(x, y, w, h):
+    from matplotlib.patches import FancyBboxPatch
+
+    return FancyBboxPatch((x, y), w, h, boxstyle="round,pad=0.02,rounding_size=0.08",
+                          fc="#eef3fb", ec="#1f4e9a", lw=1.2)
+
+
+# --------------------------------------------------------------------------- checkers
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    n = np.linalg.norm(v)
+    return v / n if n > 1e-12 else v
+
+
+def check_camera_frame(answer, eye, coi, up=(0.0, 1.0, 0.0)) -> Feedback:
+    """Exercise: the camera frame ``(u, v, w)`` for EYE, COI (EQ 1, corrected).
+
+    Names the classic mistakes: EQ 1 as printed (``v = w × u`` points down),
+    no normalisation, ``w = EYE − COI``, ``u = up × w`` (points left), u and v
+    swapped.
+    """
+    if answer is None:
+        return Feedback(False, "no answer yet: return (u, v, w)")
+    try:
+        a = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return Feedback(False, f"expected three 3-vectors (u, v, w), got {type(answer).__name__}")
+    if a.shape != (3, 3):
+        return Feedback(False, f"expected three 3-vectors (u, v, w), got shape {a.shape}")
+    u, v, w = _cam.camera_frame(eye, coi, up)
+    expected = np.stack([u, v, w])
+    bu, bv, bw = _cam.camera_frame_book(eye, coi)
+    if np.all(np.isfinite(a)) and not np.allclose(a, expected, atol=1e-6):
+        norms = np.linalg.norm(a, axis=1)
+        dirs_ok = np.allclose(a / np.where(norms > 1e-12, norms, 1)[:, None], expected, atol=1e-6)
+        if dirs_ok and not np.allclose(norms, 1, atol=1e-6):
+            return Feedback(False, "the directions are right but the vectors are not unit length: "
+                                   "normalise each one (EQ 1 as printed forgets to)")
+    mistakes = {
+        "v points down: that is EQ 1 as printed (v = w × u); the up vector is u × w":
+            np.stack([u, -v, w]),
+        "this is EQ 1 exactly as printed: v = w × u points down, and nothing is normalised":
+            np.stack([bu, bv, bw]),
+        "EQ 1 as printed, normalised: v = w × u still points down; use v = u × w":
+            np.stack([_unit(bu), _unit(bv), _unit(bw)]),
+        "w points from COI to EYE: the view direction is COI − EYE":
+            np.stack([-u, v, -w]),
+        "u points left: the order of the cross product matters, u = w × up":
+            np.stack([-u, v, w]),
+        "u and v are swapped: u is the camera's right, v its up":
+            np.stack([v, u, w]),
+    }
+    return check_array(a, expected, mistakes=mistakes, name="the frame (u, v, w)")
+
+
+def check_pixel(answer, point, eye, coi, fov, near, far, size, up=(0.0, 1.0, 0.0)) -> Feedback:
+    """Exercise: pixel coordinates ``(x, y)`` of a world point (FIGURE 8, y down).
+
+    Names: y measured upwards (no flip), no perspective divide, NDC instead of
+    pixels, ``tan(fov)`` instead of ``tan(fov/2)``, aspect multiplied instead of
+    divided, x and y swapped, degrees for the field of view.
+    """
+    w, h = size
+    V = _pl.view_matrix(eye, coi, up)
+    P = _pl.perspective_matrix(fov, w / h, near, far)
+    Wv = _pl.viewport_matrix(w, h)
+    pr = _pl.project_points(point, V, P, Wv)
+    if not pr.in_front:
+        raise ValueError("the exercise's point must be in front of the camera")
+    expected = pr.pixels
+    mistakes = {}
+    mistakes["y is measured upwards: pixel rows grow downwards, y_px = (1 − y_ndc)/2 · height"] = \
+        np.array([expected[0], h - expected[1]])
+    clip = pr.clip
+    nodiv = (Wv @ np.array([clip[0], clip[1], clip[2], 1.0]))[:2]
+    mistakes["no perspective divide: divide x, y, z of the clip coordinates by w"] = nodiv
+    mistakes["that is NDC (−1..1), not pixels: apply the viewport"] = pr.ndc[:2]
+    if fov < np.pi / 2:
+        P2 = _pl.perspective_matrix(2 * fov, w / h, near, far)
+        mistakes["the focal factor is 1/tan(fov/2), not 1/tan(fov)"] = \
+            _pl.project_points(point, V, P2, Wv).pixels
+    ndc_x = pr.ndc[0] * (w / h) ** 2
+    mistakes["x is multiplied by the aspect instead of divided by it"] = \
+        np.array([(ndc_x + 1) / 2 * w, expected[1]])
+    mistakes["x and y are swapped"] = expected[::-1]
+    mistakes["off by half a pixel: coordinates here are continuous, pixel (i, j) spans [i, i+1)"] = \
+        expected - 0.5
+    return check_array(answer, expected, mistakes=mistakes, atol=0.01, name="the pixel (x, y)")
+
+
+def check_object_direction(answer, model, direction_world) -> Feedback:
+    """Exercise: a world-space ray direction carried into object space (FIGURE 9).
+
+    Expected: ``unit(M⁻¹[:3, :3] d)``. Names: ``M`` instead of ``M⁻¹``, the
+    translation applied to a direction, not normalised, the transpose used as
+    the inverse (right only without scale), the inverse transpose (that is for
+    normals).
+    """
+    M = np.asarray(model, dtype=float)
+    d = np.asarray(direction_world, dtype=float)
+    Minv = np.linalg.inv(M)
+    raw = Minv[:3, :3] @ d
+    expected = _unit(raw)
+    mistakes = {
+        "you used M, not its inverse: to go back from world to object space use M⁻¹":
+            _unit(M[:3, :3] @ d),
+        "you used M, not its inverse, and did not normalise: world → object needs M⁻¹":
+            M[:3, :3] @ d,
+        "the translation moved the direction: a direction has w = 0, use only M⁻¹[:3, :3]":
+            _unit(Minv[:3, :3] @ d + Minv[:3, 3]),
+        "right direction, but not unit length: M⁻¹ contains a scale, normalise the result":
+            raw,
+        "the transpose is the inverse only for a pure rotation; this M also scales: use inv(M)":
+            _unit(M[:3, :3].T @ d),
+        "that is the inverse transpose, the rule for surface normals; a direction uses M⁻¹ itself":
+            _unit(np.linalg.inv(M[:3, :3]).T @ d),
+        NEGATION_MSG: -expected,
+    }
+    return check_array(answer, expected, mistakes=mistakes, name="the object-space direction")

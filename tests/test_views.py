@@ -1,0 +1,424 @@
+"""Views layer without a browser: scene, live view threading, controllers, widgets, models.
+
+Widgets are driven by setting ``.value`` (as ipywidgets' own tests do); the
+assertions are on controller state, on ``actor.user_matrix`` and on frames.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import io
+import threading
+
+import numpy as np
+import pytest
+
+pv = pytest.importorskip("pyvista")
+pytest.importorskip("ipywidgets")
+
+from graphics_transforms import views  # noqa: E402
+from graphics_transforms.views import models  # noqa: E402
+
+views.setup(size=(160, 120))
+
+
+def decode(png: bytes) -> np.ndarray:
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+
+def not_blank(img: np.ndarray) -> bool:
+    """Neither uniformly black nor a single colour."""
+    return img.max() > 40 and len(np.unique(img.reshape(-1, 3), axis=0)) > 20
+
+
+@pytest.fixture
+def plane_scene():
+    scene = views.Scene(size=(160, 120))
+    scene.add_mesh(models.aircraft(), name="plane")
+    yield scene
+    scene.close()
+
+
+# -- environment -----------------------------------------------------------
+
+def test_setup_is_quiet_and_records_choice(capsys):
+    assert views.setup(size=(160, 120)) is None
+    out = capsys.readouterr()
+    assert out.out == "" and out.err == ""
+    env = views.environment()
+    assert env["size"] == (160, 120)
+    assert env["mode"] == "static"  # pytest is not a frontend
+    assert pv.OFF_SCREEN is True
+
+
+@pytest.mark.parametrize("size", [(0, 10), "big", (10,)])
+def test_setup_rejects_bad_size(size):
+    with pytest.raises(ValueError, match="size"):
+        views.setup(size=size)
+
+
+def test_setup_rejects_unknown_theme():
+    with pytest.raises(ValueError, match="theme"):
+        views.setup(theme="neon")
+
+
+def test_mode_override(monkeypatch):
+    from graphics_transforms.views._env import detect_mode
+
+    monkeypatch.setenv("GT_VIEWS_MODE", "live")
+    assert detect_mode() == ("live", "GT_VIEWS_MODE")
+    monkeypatch.setenv("GT_VIEWS_MODE", "static")
+    assert detect_mode()[0] == "static"
+
+
+# -- scene -----------------------------------------------------------------
+
+def test_set_matrix_updates_actor_in_place(plane_scene):
+    actor = plane_scene.actors["plane"]
+    M = np.eye(4)
+    M[:3, 3] = (1.0, 2.0, 3.0)
+    plane_scene.set_matrix("plane", M)
+    assert plane_scene.actors["plane"] is actor
+    np.testing.assert_allclose(np.array(actor.user_matrix), M)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_set_matrix_rejects_non_finite(plane_scene, bad):
+    before = plane_scene.matrix("plane")
+    M = np.eye(4)
+    M[1, 2] = bad
+    with pytest.raises(ValueError, match="finite"):
+        plane_scene.set_matrix("plane", M)
+    np.testing.assert_array_equal(plane_scene.matrix("plane"), before)
+
+
+def test_set_matrix_rejects_bad_shape_and_name(plane_scene):
+    with pytest.raises(ValueError, match=r"shape \(4, 4\), got \(2, 2\)"):
+        plane_scene.set_matrix("plane", np.eye(2))
+    with pytest.raises(ValueError, match="actor name"):
+        plane_scene.set_matrix("nope", np.eye(4))
+
+
+def test_render_changes_with_matrix_and_is_not_black(plane_scene):
+    a = decode(plane_scene.render())
+    plane_scene.set_matrix("plane", views.controllers.rot_y(np.pi / 2))
+    b = decode(plane_scene.render())
+    assert a.shape == (120, 160, 3)
+    assert not_blank(a) and not_blank(b)
+    assert np.abs(a.astype(int) - b).sum() > 1000
+
+
+def test_frame_refuses_other_threads(plane_scene):
+    errors = []
+
+    def worker():
+        try:
+            plane_scene.frame()
+        except RuntimeError as exc:
+            errors.append(exc)
+
+    t = threading.Thread(target=worker)
+    t.start()
+    t.join()
+    assert errors and "another thread" in str(errors[0])
+
+
+def test_orbit_moves_camera_and_clamps(plane_scene):
+    plane_scene.render()
+    p0 = np.array(plane_scene.plotter.camera.position)
+    plane_scene.orbit(d_azimuth=30)
+    plane_scene.render()
+    assert not np.allclose(p0, plane_scene.plotter.camera.position)
+    plane_scene.orbit(elevation=500)
+    assert plane_scene.camera_state["elevation"] == 89.0
+    with pytest.raises(ValueError, match="finite"):
+        plane_scene.orbit(d_azimuth=np.nan)
+    plane_scene.reset_camera()
+    plane_scene.render()
+    np.testing.assert_allclose(p0, plane_scene.plotter.camera.position, atol=1e-9)
+
+
+# -- live view: the black-view trap ------------------------------------------
+
+def _wired(scene, loop=None):
+    view = views.LiveView(scene, loop=loop)
+    ctl = views.FixedAnglesController()
+    yaw = views.main_slider(views.angle_slider("yaw", 0, -180, 180))
+
+    def update(yaw):
+        ctl.set(y=yaw)
+        scene.set_matrix("plane", ctl.matrix)
+
+    views.connect({"yaw": yaw}, update, view)
+    return view, ctl, yaw
+
+
+def test_main_thread_change_renders_synchronously(plane_scene):
+    view, ctl, yaw = _wired(plane_scene)
+    before, n = view.image.value, view.frames_pushed
+    yaw.value = 90
+    assert view.frames_pushed == n + 1
+    assert view.image.value != before
+    np.testing.assert_allclose(ctl.matrix[:3, 2], [1, 0, 0], atol=1e-12)  # nose -> +x
+    np.testing.assert_allclose(np.array(plane_scene.actors["plane"].user_matrix), ctl.matrix)
+
+
+def test_cross_thread_change_is_rendered_on_the_loop_thread(plane_scene):
+    """A slider set from another thread (JupyterLab's comm subshell) is coalesced
+    into one render on the main loop; the frame changes and is not black."""
+
+    async def main():
+        loop = asyncio.get_running_loop()
+        view, ctl, yaw = _wired(plane_scene)
+        assert view._loop is loop
+        before, n = view.image.value, view.frames_pushed
+        render_threads = []
+        orig = plane_scene.frame
+
+        def spy():
+            render_threads.append(threading.get_ident())
+            return orig()
+
+        plane_scene.frame = spy
+
+        def drag():  # a burst of values, as a slider drag produces
+            for v in range(0, 91, 10):
+                yaw.value = v
+
+        t = threading.Thread(target=drag)
+        t.start()
+        t.join()
+        assert view.frames_pushed == n  # nothing rendered on the worker thread
+        for _ in range(100):
+            await asyncio.sleep(0.01)
+            if view.frames_pushed > n:
+                break
+        await asyncio.sleep(0.05)
+        return view, ctl, before, n, render_threads
+
+    view, ctl, before, n, threads = asyncio.run(main())
+    assert threads and set(threads) == {threading.get_ident()}
+    assert n < view.frames_pushed <= n + 2  # coalesced: one (at most two) renders
+    np.testing.assert_allclose(ctl.params["y"], np.radians(90))  # newest value won
+    after = decode(view.image.value)
+    assert view.image.value != before and not_blank(after)
+
+
+def test_callback_error_goes_to_status_not_traceback(plane_scene):
+    view = views.LiveView(plane_scene)
+    s = views.widgets.angle_slider("a", 0, -10, 10)
+    n_err = len(views.ERRORS)
+
+    def update(a):
+        if a > 0:
+            raise ValueError("a must not be positive")
+        plane_scene.set_matrix("plane", np.eye(4))
+
+    views.connect({"a": s}, update, view)
+    s.value = 5
+    assert view.status.is_error and "a must not be positive" in view.status.value
+    assert "Traceback" not in view.status.value
+    assert len(views.ERRORS) == n_err + 1
+    s.value = -5
+    assert not view.status.is_error
+
+
+def test_nan_from_callback_never_reaches_the_actor(plane_scene):
+    view = views.LiveView(plane_scene)
+    s = views.widgets.angle_slider("a", 0, -10, 10)
+
+    def update(a):  # a buggy callback: NaN matrix for a != 0
+        plane_scene.set_matrix("plane", np.eye(4) if a == 0 else np.full((4, 4), np.nan))
+
+    views.connect({"a": s}, update, view)
+    s.value = 3
+    np.testing.assert_array_equal(plane_scene.matrix("plane"), np.eye(4))
+    assert view.status.is_error and "finite" in view.status.message
+
+
+def test_orbit_events_move_camera(plane_scene):
+    view = views.LiveView(plane_scene)
+    az0 = plane_scene.camera_state["azimuth"]
+    view.handle_event({"type": "mousedown", "relativeX": 10, "relativeY": 10, "buttons": 1})
+    view.handle_event({"type": "mousemove", "relativeX": 50, "relativeY": 10, "buttons": 1})
+    assert plane_scene.camera_state["azimuth"] == pytest.approx(az0 - 40 * view.DEG_PER_PIXEL)
+    view.handle_event({"type": "mouseup", "relativeX": 50, "relativeY": 10, "buttons": 0})
+    view.handle_event({"type": "mousemove", "relativeX": 90, "relativeY": 10, "buttons": 0})
+    assert plane_scene.camera_state["azimuth"] == pytest.approx(az0 - 40 * view.DEG_PER_PIXEL)
+    d0 = plane_scene.camera_state["distance"]
+    view.handle_event({"type": "wheel", "deltaY": -100})
+    assert plane_scene.camera_state["distance"] < d0
+    view.handle_event({"type": "dblclick"})
+    assert plane_scene.camera_state["azimuth"] == pytest.approx(az0)
+
+
+# -- DOM contract and display ------------------------------------------------
+
+def test_dom_classes(plane_scene):
+    view, ctl, yaw = _wired(plane_scene)
+    assert "gt-view3d" in view.image._dom_classes
+    assert "gt-main-slider" in yaw._dom_classes
+
+
+def test_panel_mimebundle_static_and_live(plane_scene, monkeypatch):
+    import base64
+
+    view, ctl, yaw = _wired(plane_scene)
+    panel = views.layout(view, [yaw])
+    data = panel._repr_mimebundle_()
+    assert set(data) == {"image/png", "text/plain"}  # static: no frontend under pytest
+    assert base64.b64decode(data["image/png"])[:8] == b"\x89PNG\r\n\x1a\n"
+    assert data["text/plain"] == panel._repr_mimebundle_()["text/plain"]
+    assert "0x" not in data["text/plain"]  # deterministic, nothing nbval must sanitize
+    monkeypatch.setenv("GT_VIEWS_MODE", "live")
+    views._env._STATE["mode"] = None
+    data = panel._repr_mimebundle_()
+    assert data["application/vnd.jupyter.widget-view+json"]["model_id"] == panel.model_id
+    monkeypatch.delenv("GT_VIEWS_MODE")
+    views._env._STATE["mode"] = None
+
+
+# -- widgets -----------------------------------------------------------------
+
+def test_angle_slider_degrees_in_ui_radians_out():
+    s = views.angle_slider("roll", 45, -90, 90)
+    assert s.value == 45 and s.radians == pytest.approx(np.pi / 4)
+    assert "°" in s.description
+    s.value = 500  # clamped by the widget
+    assert s.value == 90
+    with pytest.raises(ValueError, match="min < max"):
+        views.angle_slider("bad", 0, 10, -10)
+
+
+def test_matrix_display_updates_in_place():
+    d = views.MatrixDisplay(np.eye(4), digits=2)
+    assert d.value.count("<tr>") == 4 and "1.00" in d.value
+    M = views.controllers.rot_z(np.pi)  # has -0.0 and tiny values
+    d.matrix = M
+    assert "-0.00" not in d.value and "-1.00" in d.value
+    np.testing.assert_allclose(d.matrix, M)
+
+
+# -- controllers: sweep every control over its range ------------------------
+
+ENDS = [-180.0, -90.0, -89.999, 0.0, 89.999, 90.0, 180.0]
+
+
+@pytest.mark.parametrize("x", ENDS)
+@pytest.mark.parametrize("y", ENDS)
+def test_fixed_angles_sweep_is_finite_rotation(x, y):
+    for z in ENDS:
+        c = views.FixedAnglesController(x=np.radians(x), y=np.radians(y), z=np.radians(z))
+        R = c.rotation
+        assert np.all(np.isfinite(c.matrix))
+        np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
+        assert np.linalg.det(R) == pytest.approx(1.0)
+
+
+def test_fixed_angles_order_matches_scipy():
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(0)
+    for a in rng.uniform(-np.pi, np.pi, (20, 3)):
+        c = views.FixedAnglesController(x=a[0], y=a[1], z=a[2])
+        # lower-case = extrinsic (fixed axes), applied x, then y, then z
+        np.testing.assert_allclose(c.rotation, Rotation.from_euler("xyz", a).as_matrix(), atol=1e-12)
+
+
+def test_figure_23_nose_along_x():
+    for angles in ((0, 90, 0), (90, 45, 90)):
+        c = views.FixedAnglesController(**dict(zip("xyz", np.radians(angles))))
+        np.testing.assert_allclose(c.matrix[:3, :3] @ [0, 0, 1], [1, 0, 0], atol=1e-12)
+
+
+def test_controller_rejects_bad_values_and_keeps_state():
+    c = views.FixedAnglesController(y=0.5)
+    M = c.matrix
+    with pytest.raises(ValueError, match="finite"):
+        c.set(x=np.nan)
+    with pytest.raises(ValueError, match="parameters among"):
+        c.set(w=1.0)
+    np.testing.assert_array_equal(c.matrix, M)
+
+
+def test_axis_angle_controller_zero_axis_is_an_error():
+    c = views.AxisAngleController(ax=0, ay=0, az=1, angle=np.pi / 2)
+    np.testing.assert_allclose(c.rotation @ [1, 0, 0], [0, 1, 0], atol=1e-12)
+    with pytest.raises(ValueError, match="non-zero rotation axis"):
+        c.set(az=0.0)
+    np.testing.assert_allclose(c.rotation @ [1, 0, 0], [0, 1, 0], atol=1e-12)
+
+
+def test_matrix_controller_wraps_function():
+    c = views.MatrixController(lambda t: views.controllers.rot_y(t), t=0.0)
+    c.set(t=np.pi / 2)
+    np.testing.assert_allclose(c.matrix[:3, 2], [1, 0, 0], atol=1e-12)
+    bad = views.MatrixController(lambda t: np.full((4, 4), np.nan) if t else np.eye(4), t=0.0)
+    with pytest.raises(ValueError, match="non-finite"):
+        bad.set(t=1.0)
+
+
+# -- models: documented orientation ------------------------------------------
+
+def test_aircraft_orientation_nose_z_up_y_wings_x():
+    m = models.aircraft()
+    xmin, xmax, ymin, ymax, zmin, zmax = m.bounds
+    assert zmax > -zmin * 1.1  # nose (+z) reaches further than the tail
+    assert ymax > -ymin * 2  # fin up on +y
+    assert (xmax - xmin) > (zmax - zmin)  # wingspan along x
+    assert xmax == pytest.approx(-xmin)  # symmetric wings
+    rgb = m.cell_data["rgb"]
+    centers = m.cell_centers().points
+    nose = np.all(rgb == models.COLORS["nose"], axis=1)
+    assert centers[nose, 2].min() > 0.9  # the orange nose is at +z
+    port = np.all(rgb == models.COLORS["port"], axis=1)
+    assert centers[port, 0].min() > 1.5  # red tip on +x
+
+
+def test_other_models_shapes():
+    t = models.axes_triad(2.0)
+    assert t.bounds[1] > 2.0 and t.bounds[3] > 2.0 and t.bounds[5] > 2.0
+    mp = models.moon_and_planet()
+    assert mp["planet"].bounds[1] == pytest.approx(1.0, abs=0.01)
+    assert mp["moon"].bounds[1] < 0.3
+    rings = models.gimbal_rings()
+    assert np.ptp(np.reshape(rings["x"].bounds, (3, 2)), axis=1)[0] < 0.2  # normal along x
+    assert np.ptp(np.reshape(rings["y"].bounds, (3, 2)), axis=1)[1] < 0.2
+    assert np.ptp(np.reshape(rings["z"].bounds, (3, 2)), axis=1)[2] < 0.2
+    a = models.arrow((1, 0, 0), (0, 2, 0))
+    assert a.bounds[3] == pytest.approx(2.0, abs=1e-6)
+
+
+def test_camera_frustum_geometry_and_errors():
+    f = models.camera_frustum((0, 0, 5), (0, 0, 0), np.radians(60), 1.0, 4.0, aspect=2.0)
+    assert f.n_points == 9 and f.n_lines == 16
+    far = f.points[5:]
+    np.testing.assert_allclose(far[:, 2], 1.0)
+    np.testing.assert_allclose(np.ptp(far[:, 1]), 2 * 4 * np.tan(np.radians(30)))
+    np.testing.assert_allclose(np.ptp(far[:, 0]), 2 * np.ptp(far[:, 1]))
+    up_view = models.camera_frustum((0, 5, 0), (0, 0, 0), 0.8, 1, 2)  # along -y: EQ 1 degenerate
+    assert np.all(np.isfinite(up_view.points))
+    with pytest.raises(ValueError, match="differ"):
+        models.camera_frustum((1, 1, 1), (1, 1, 1), 0.8, 1, 2)
+    with pytest.raises(ValueError, match="near < far"):
+        models.camera_frustum((0, 0, 5), (0, 0, 0), 0.8, 3, 2)
+    with pytest.raises(ValueError, match="fov"):
+        models.camera_frustum((0, 0, 5), (0, 0, 0), 4.0, 1, 2)
+
+
+# -- plots -------------------------------------------------------------------
+
+def test_plots_return_figures():
+    from matplotlib.figure import Figure
+
+    x = np.arange(10)
+    fig = views.plot_error_curve(x, {"a": x * 1e-3, "b": np.zeros(10)}, logy=True, tolerance=1e-3)
+    assert isinstance(fig, Figure) and fig.axes[0].get_yscale() == "log"
+    t = np.linspace(0, 1, 5)
+    fig2 = views.plot_angle_paths(t, {"lerp": np.zeros((5, 3)), "slerp": np.ones((5, 3))})
+    assert len(fig2.axes[0].lines) == 6
+    assert fig2.axes[0].lines[3].get_ydata()[0] == pytest.approx(np.degrees(1.0))
+    with pytest.raises(ValueError, match="shape"):
+        views.plot_error_curve(x, np.zeros(3))
