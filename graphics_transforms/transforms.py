@@ -18,7 +18,6 @@ from functools import reduce
 import numpy as np
 
 from ._validate import (
-    ZERO_NORM,
     as_angles,
     as_float_array,
     as_matrices,
@@ -365,7 +364,8 @@ def from_homogeneous(h) -> np.ndarray:
             "expected homogeneous points with w != 0, got w = 0: that is a point at "
             "infinity (a direction), which has no (x, y, z) position"
         )
-    out = h[..., :3] / w
+    with np.errstate(over="ignore"):  # a tiny w overflows: reported just below
+        out = h[..., :3] / w
     if not np.all(np.isfinite(out)):
         raise ValueError(
             "expected homogeneous points with w far enough from 0, got a w so small that "

@@ -271,6 +271,11 @@ def test_from_homogeneous_w_zero():
         from_homogeneous([1, 0, 0, 0])
 
 
+def test_from_homogeneous_w_tiny_overflows():
+    with pytest.raises(ValueError, match="effectively a point at infinity"):
+        from_homogeneous([1e300, 0, 0, 1e-300])
+
+
 def test_transform_points_to_infinity():
     M = np.eye(4)
     M[3] = [0, 0, 1, 0]
