@@ -573,8 +573,11 @@ def check_rigid_classifier(func) -> Feedback:
             return Feedback(False, f"expected True or False, got {got!r} on {desc}")
         if bool(got) != expected:
             if expected:
-                hint = ("it is rigid; compare with a tolerance (np.allclose), not with ==" if
-                        "noise" in desc else "it is rigid: RᵀR = I, det R = +1, bottom row 0 0 0 1")
+                A = M[:3, :3]
+                err = float(np.abs(A.T @ A - np.eye(3)).max())
+                hint = (f"it is rigid up to rounding (max |RᵀR - I| = {err:.1e}): compare with "
+                        "a tolerance (np.allclose), not with ==" if err > 0 else
+                        "it is rigid: RᵀR = I, det R = +1, bottom row 0 0 0 1")
             else:
                 hint = str(_pl.rigid_motion_report(M))
                 if "transposed" in desc:
@@ -744,13 +747,17 @@ class BasicTransformView(_Demo):
         self.scene.add_mesh(plane, name="ghost", opacity=0.2)
         self.scene.add_mesh(plane, name="plane")
         self.view = LiveView(self.scene)
-        style, lay = {"description_width": "70px"}, W.Layout(width="300px")
+        style = {"description_width": "70px"}
+
+        def lay():  # one Layout per widget: hiding one slider must not hide the others
+            return W.Layout(width="300px")
+
         controls = {"kind": W.Dropdown(options=list(BasicTransformController.KINDS), value=kind,
-                                       description="transform", style=style, layout=lay)}
+                                       description="transform", style=style, layout=lay())}
         for k, (lo, hi, st, v) in self.RANGES.items():
             label = "S (w = 1/S)" if k == "s" else k
             controls[k] = W.FloatSlider(value=v, min=lo, max=hi, step=st, description=label,
-                                        style=style, layout=lay, readout_format=".2f")
+                                        style=style, layout=lay(), readout_format=".2f")
         controls["angle"] = angle_slider("angle", 0, -180, 180, step=5)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.extra = W.HTML()
@@ -791,9 +798,8 @@ class PivotView(_Demo):
                                          height=2.0), "nose")
         self.scene.add_mesh(pin, name="pivot")
         self.view = LiveView(self.scene)
-        style, lay = {"description_width": "70px"}, W.Layout(width="300px")
         px = W.FloatSlider(value=pivot_x, min=-3, max=3, step=0.1, description="pivot x",
-                           style=style, layout=lay)
+                           style={"description_width": "70px"}, layout=W.Layout(width="300px"))
         angle = angle_slider("rotate y", angle_deg, -180, 180, step=5)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.factors = W.HTML()
@@ -886,5 +892,5 @@ class PlacementView(_Demo):
 
         self._finish({"heading": heading, "pitch": pitch, "roll": roll, "x": px}, update,
                      [self.text])
-        self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b],
-                                                     layout=W.Layout(gap="24px")))
+        self.matrix_a.layout.margin = "0 24px 0 0"
+        self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b]))

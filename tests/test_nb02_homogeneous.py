@@ -1,0 +1,339 @@
+"""Notebook 02's controllers, live demos and exercise checkers (graphics_transforms.views.homogeneous).
+
+The demos are driven as the notebook's reader drives them: by setting each
+widget's ``.value`` across its whole range (ends, steps, singular points),
+asserting that no callback failed and no NaN reached the scene.
+"""
+
+import itertools
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import graphics_transforms as gt
+from graphics_transforms import views
+
+views.setup()
+
+from graphics_transforms.views import homogeneous as h  # noqa: E402
+from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
+
+
+# --------------------------------------------------------------------------- controllers
+
+
+def test_conventions_demo_both_ways_same_point():
+    c = h.ConventionsDemo(point=(1, 2, 3), angle=0.7, offset=(2, -1, 0.5))
+    np.testing.assert_allclose(c.column_result, c.row_result, atol=1e-12)
+    expected = Rotation.from_euler("z", 0.7).apply([1, 2, 3]) + [2, -1, 0.5]
+    np.testing.assert_allclose(c.column_result, expected, atol=1e-12)
+    for mode in h.ConventionsDemo.MODES:
+        c.set(mode=mode)
+        assert "gt-matrix" in c.html()
+    assert "row vectors" in c.html() and "column vectors" in c.html()
+    with pytest.raises(ValueError, match="expected a mode"):
+        c.set(mode="diagonal")
+
+
+def test_order_controller_positions():
+    c = h.OrderController(distance=3.0, angle=np.pi / 2)
+    # T·R turns in place then moves: origin at (3, 0, 0)
+    np.testing.assert_allclose(c.TR[:3, 3], [3, 0, 0], atol=1e-12)
+    # R·T moves then swings about the world origin: Ry(90°)(3, 0, 0) = (0, 0, -3)
+    np.testing.assert_allclose(c.RT[:3, 3], [0, 0, -3], atol=1e-12)
+    np.testing.assert_allclose(c.TR[:3, :3], c.RT[:3, :3])  # same orientation
+    assert c.matrices["plane"] is c.TR
+    c.set(order="R·T")
+    np.testing.assert_allclose(c.matrix, c.RT)
+    np.testing.assert_allclose(c.other, c.TR)
+    assert "(0, 0, -3)" in c.summary()
+    with pytest.raises(ValueError, match="expected an order"):
+        c.set(order="TR")
+
+
+@pytest.mark.parametrize(
+    "kind, params, expected",
+    [
+        ("translate (EQ 9)", dict(tx=1, ty=2, tz=3), gt.translate(1, 2, 3)),
+        ("scale (EQ 10)", dict(sx=2, sy=0.5, sz=-1), gt.scale(2, 0.5, -1)),
+        ("uniform scale via w (EQ 11)", dict(s=2), gt.homogeneous_scale(2)),
+        ("rotate about x (EQ 12)", dict(angle=0.3), gt.rotate_x(0.3)),
+        ("rotate about y (EQ 13)", dict(angle=0.3), gt.rotate_y(0.3)),
+        ("rotate about z (EQ 14)", dict(angle=0.3), gt.rotate_z(0.3)),
+        ("affine T·Rz·S (EQ 8, EQ 17)", dict(tx=1, angle=0.3, sx=2),
+         gt.translate(1, 0, 0) @ gt.rotate_z(0.3) @ gt.scale(2, 1, 1)),
+    ],
+)
+def test_basic_transform_controller_matches_core(kind, params, expected):
+    c = h.BasicTransformController(kind, **params)
+    np.testing.assert_allclose(c.matrix, expected, atol=1e-12)
+    assert set(params) <= set(c.parameters)
+
+
+def test_basic_transform_eq11_divide():
+    c = h.BasicTransformController("uniform scale via w (EQ 11)", s=2.5)
+    assert c.matrix[3, 3] == pytest.approx(0.4)  # w = 1/S
+    np.testing.assert_allclose(c.scene_matrix, gt.scale(2.5), atol=1e-12)
+    assert "÷ w" in c.divide_html()
+
+
+def test_basic_transform_zero_scale_is_guarded():
+    c = h.BasicTransformController("scale (EQ 10)", sx=0.0)
+    assert c.matrix[0, 0] == pytest.approx(1e-3)
+    assert "flatten" in c.note
+    with pytest.raises(ValueError, match="expected a kind"):
+        c.set(kind="shear")
+    with pytest.raises(ValueError, match="expected parameters among"):
+        c.set(wibble=1)
+
+
+def test_pivot_controller_keeps_the_pivot():
+    c = h.PivotController(pivot_x=2.0, angle=1.0)
+    np.testing.assert_allclose(gt.transform_points(c.matrix, [2, 0, 0]), [2, 0, 0], atol=1e-12)
+    T, R, Tm = c.factors
+    np.testing.assert_allclose(T @ R @ Tm, c.matrix, atol=1e-12)
+    np.testing.assert_allclose(c.about_origin, gt.rotate_y(1.0))
+
+
+def test_direction_and_level_up():
+    hd, pt = np.meshgrid(np.linspace(-np.pi, np.pi, 9), np.linspace(-np.pi / 2, np.pi / 2, 7))
+    d, u = h.direction_from_angles(hd, pt), h.level_up(hd, pt)
+    np.testing.assert_allclose(np.linalg.norm(d, axis=-1), 1)
+    np.testing.assert_allclose(np.linalg.norm(u, axis=-1), 1)
+    np.testing.assert_allclose(np.sum(d * u, axis=-1), 0, atol=1e-12)
+    np.testing.assert_allclose(h.direction_from_angles(0, 0), [0, 0, 1])
+
+
+@pytest.mark.parametrize(
+    "heading, pitch, roll",
+    list(itertools.product([-180, -90, -30, 0, 45, 90, 180], [-90, -45, 0, 20, 90], [-180, 0, 60])),
+)
+def test_placement_routes_agree_everywhere(heading, pitch, roll):
+    c = h.PlacementController(*np.radians([heading, pitch, roll]), position=(1, 2, 3))
+    assert c.difference < 1e-9
+    assert np.all(np.isfinite(c.route_a.matrix)) and np.all(np.isfinite(c.nose_only))
+    np.testing.assert_allclose(c.route_b[:3, 2], c.direction, atol=1e-12)
+    along_x = abs(abs(heading) - 90) < 1e-9 and pitch == 0
+    assert bool(c.note) == along_x
+
+
+def test_placement_nose_only_differs_by_a_roll():
+    c = h.PlacementController(np.radians(40), np.radians(25), 0.0)
+    np.testing.assert_allclose(c.nose_only[:3, 2], c.direction, atol=1e-12)  # nose agrees
+    assert np.abs(c.nose_only - c.route_b).max() > 1e-3  # but the up does not
+    assert "FIGURE 11" in c.angles_text()
+
+
+def test_arrow_matrix():
+    M = h.arrow_matrix([1, 2, 3], [0, 0, 2])
+    np.testing.assert_allclose(gt.transform_points(M, [0, 0, 1]), [1, 2, 5], atol=1e-12)
+    M = h.arrow_matrix([0, 0, 0], [0, 3, 0])  # along y: the other up hint
+    np.testing.assert_allclose(gt.transform_points(M, [0, 0, 1]), [0, 3, 0], atol=1e-12)
+    assert np.all(np.isfinite(h.arrow_matrix([0, 0, 0], [0, 0, 0])))
+
+
+def test_plot_projections_draws_both_panels():
+    import matplotlib.pyplot as plt
+
+    fig = h.plot_projections([1, 1, 1])
+    titles = [ax.get_title() for ax in fig.axes]
+    assert "FIGURE 11" in titles[0] and "FIGURE 12" in titles[1]
+    assert "35.3" in titles[1]  # β = atan2(1, √2)
+    plt.close(fig)
+    fig = h.plot_projections([1, 0, 0])  # degenerate: still draws
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------- checkers
+
+
+EX1 = dict(scale_xyz=(2, 1, 1), angle=np.radians(30), offset=(1, 0, -2))
+
+
+def ex1_right():
+    return gt.translate(1, 0, -2) @ gt.rotate_y(np.radians(30)) @ gt.scale(2, 1, 1)
+
+
+def test_check_composition_names_mistakes():
+    assert h.check_composition(ex1_right(), **EX1)
+    fb = h.check_composition(ex1_right().T, **EX1)
+    assert not fb and "transpose" in fb.message
+    fb = h.check_composition(gt.scale(2, 1, 1) @ gt.rotate_y(np.radians(30)) @ gt.translate(1, 0, -2),
+                             **EX1)
+    assert not fb and "reverse order" in fb.message
+    fb = h.check_composition(gt.translate(1, 0, -2) @ gt.rotate_y(30) @ gt.scale(2, 1, 1), **EX1)
+    assert not fb and "degrees passed as radians" in fb.message
+    fb = h.check_composition(gt.rotate_y(np.radians(30)) @ gt.translate(1, 0, -2) @ gt.scale(2, 1, 1),
+                             **EX1)
+    assert not fb and "swings about the world origin" in fb.message
+    fb = h.check_composition(np.eye(3), **EX1)
+    assert not fb and "4x4" in fb.message
+
+
+EX2 = dict(nose=(4, 2, 0), up_hint=(0, 1, 0), position=(-1, 0, 1))
+
+
+def test_check_pose_names_mistakes():
+    right = gt.frame_from_direction(**EX2)
+    assert h.check_pose(right, **EX2)
+    rows = right.copy()
+    rows[:3, :3] = right[:3, :3].T
+    assert "rows, not columns" in h.check_pose(rows, **EX2).message
+    left = right.copy()
+    left[:3, 0] *= -1
+    assert "left-handed" in h.check_pose(left, **EX2).message
+    raw = right.copy()
+    raw[:3, 1] = [0, 1, 0]
+    assert "raw up hint" in h.check_pose(raw, **EX2).message
+    R = right.copy()
+    R[:3, 3] = 0
+    assert "missing" in h.check_pose(R, **EX2).message
+    assert "reverse order" in h.check_pose(R @ gt.translate(-1, 0, 1), **EX2).message
+    back = gt.frame_from_direction((-4, -2, 0), (0, 1, 0), (-1, 0, 1))
+    assert "backwards" in h.check_pose(back, **EX2).message
+    fb = h.check_pose(gt.scale(3), **EX2)
+    assert not fb and "not a rigid motion" in fb.message
+
+
+def test_check_rigid_classifier():
+    assert h.check_rigid_classifier(gt.is_rigid_motion)
+
+    def exact(M):  # compares with ==: fails on rounding noise
+        A = M[:3, :3]
+        return bool(np.array_equal(A.T @ A, np.eye(3)) and np.array_equal(M[3], [0, 0, 0, 1]))
+
+    fb = h.check_rigid_classifier(exact)
+    assert not fb and "tolerance" in fb.message
+
+    def upper_only(M):  # forgets the bottom row
+        A = M[:3, :3]
+        return bool(np.allclose(A.T @ A, np.eye(3)) and np.linalg.det(A) > 0)
+
+    fb = h.check_rigid_classifier(upper_only)
+    assert not fb and "row-vector form" in fb.message and "bottom row" in fb.message
+
+    def no_det(M):  # forgets the reflection
+        A = M[:3, :3]
+        return bool(np.allclose(A.T @ A, np.eye(3)) and np.allclose(M[3], [0, 0, 0, 1]))
+
+    fb = h.check_rigid_classifier(no_det)
+    assert not fb and "mirror" in fb.message and "reflection" in fb.message
+
+    assert "raised ZeroDivisionError" in h.check_rigid_classifier(lambda M: 1 / 0).message
+    assert "True or False" in h.check_rigid_classifier(lambda M: "yes").message
+
+
+def test_matrix_text():
+    assert h.matrix_text(np.eye(2)) == "[1  0]\n[0  1]"
+    assert h.matrix_text([[-0.0001, 2.5]]) == "[  0  2.5]"
+
+
+# --------------------------------------------------------------------------- live demos: sweeps
+
+
+def _values(w, n=9):
+    """Ends, n evenly spaced values, and zero / the singular points if in range."""
+    if hasattr(w, "options") and not hasattr(w, "min"):
+        return list(w.options) if not isinstance(w.options[0], tuple) else [o[1] for o in w.options]
+    vals = list(np.linspace(w.min, w.max, n)) + [w.min, w.max]
+    vals += [v for v in (0.0, -90.0, 90.0, 1e-3) if w.min <= v <= w.max]
+    return vals
+
+
+def _assert_clean(demo, errors_before):
+    new = views.ERRORS[errors_before:]
+    assert not new, f"callbacks failed: {new[:3]}"
+    for name, M in demo.scene.matrices.items():
+        assert np.all(np.isfinite(M)), name
+        np.testing.assert_allclose(demo.scene.matrix(name), M)  # reached VTK as is
+
+
+def _frame_variance(demo):
+    img = demo.scene.frame().astype(float)
+    return img.std()
+
+
+@pytest.mark.parametrize("cls", [h.OrderView, h.PivotView, h.PlacementView])
+def test_sweep_every_control(cls):
+    demo = cls()
+    n0 = len(views.ERRORS)
+    for name, w in demo.controls.items():
+        start = w.value
+        for v in _values(w):
+            w.value = v
+            _assert_clean(demo, n0)
+        w.value = start
+    assert _frame_variance(demo) > 5  # not a blank frame
+
+
+def test_sweep_basic_transforms_every_kind():
+    demo = h.BasicTransformView()
+    n0 = len(views.ERRORS)
+    for kind in demo.controls["kind"].options:
+        demo.controls["kind"].value = kind
+        for name in demo.controller.parameters:
+            w = demo.controls[name]
+            for v in _values(w, 5):
+                w.value = v
+                _assert_clean(demo, n0)
+                np.testing.assert_allclose(demo.scene.matrices["plane"], demo.controller.scene_matrix)
+            w.value = demo.RANGES.get(name, (0, 0, 0, 0.0))[3]
+        # only this kind's sliders are shown
+        shown = {k for k, w in demo.controls.items() if k != "kind" and w.layout.display != "none"}
+        assert shown == set(demo.controller.parameters)
+
+
+def test_placement_grid_of_directions_including_along_x():
+    demo = h.PlacementView()
+    n0 = len(views.ERRORS)
+    for hd in (-180, -90, -45, 0, 90, 180):
+        for pt in (-90, -30, 0, 30, 90):
+            demo.controls["heading"].value = hd
+            demo.controls["pitch"].value = pt
+            _assert_clean(demo, n0)
+            assert demo.controller.difference < 1e-9
+    demo.controls["heading"].value, demo.controls["pitch"].value = 90, 0
+    assert "undefined" in demo.text.value
+    assert not demo.scene.actors["yz"].GetVisibility()  # zero-length projection hidden
+
+
+def test_conventions_view_sweep():
+    demo = h.ConventionsView()
+    n0 = len(views.ERRORS)
+    for mode in demo.controls["mode"].options:
+        demo.controls["mode"].value = mode
+        for v in _values(demo.controls["angle"]):
+            demo.controls["angle"].value = v
+            assert demo.html.value == demo.controller.html()
+    assert not views.ERRORS[n0:]
+    np.testing.assert_allclose(demo.controller.column_result, demo.controller.row_result, atol=1e-12)
+    bundle = demo._repr_mimebundle_()
+    assert "column: P' =" in bundle["text/plain"]
+
+
+def test_main_slider_changes_the_first_view():
+    demo = h.OrderView()
+    main = [w for w in demo.controls.values() if MAIN_SLIDER_CLASS in w._dom_classes]
+    assert len(main) == 1
+    before = demo.view.image.value
+    main[0].value = main[0].value + 40
+    assert demo.view.image.value != before
+    for cls in (h.BasicTransformView, h.PivotView, h.PlacementView):
+        d = cls()
+        assert not [w for w in d.controls.values() if MAIN_SLIDER_CLASS in w._dom_classes]
+
+
+def test_order_view_toggle_swaps_solid_and_ghost():
+    demo = h.OrderView()
+    demo.controls["order"].value = "R·T"
+    np.testing.assert_allclose(demo.scene.matrices["plane"], demo.controller.RT)
+    np.testing.assert_allclose(demo.scene.matrices["ghost"], demo.controller.TR)
+    np.testing.assert_allclose(demo.matrix.matrix, demo.controller.RT)
+
+
+def test_panels_give_png_and_fixed_text():
+    for cls in (h.OrderView, h.BasicTransformView, h.PivotView, h.PlacementView):
+        bundle = cls()._repr_mimebundle_()
+        assert "image/png" in bundle
+        assert bundle["text/plain"].startswith("[3D view")
