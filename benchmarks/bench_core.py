@@ -1,0 +1,214 @@
+"""Core benchmarks: the batched operations on 10^6 items, side by side with the reference.
+
+Run by hand (this is not a test):
+
+    .venv/bin/python benchmarks/bench_core.py [--n 1000000] [--repeats 7]
+
+Each row times our function and its reference (scipy or plain numpy) on the same
+inputs, alternating the two inside every repeat so that a busy machine slows both
+alike, and keeps the best (minimum) time of each; rows faster than ~0.1 s get
+more repeats (up to 50, about 1 s of timing). It prints
+
+    operation | ours ms | reference ms | ratio | target | ok?
+
+where ratio = ours / reference and a row is ok when ratio <= target. A row whose
+function does not exist yet is skipped with the reason printed. Outputs are
+checked against the reference before timing, so a fast wrong answer cannot pass.
+See benchmarks/README.md for the last measured table and how it was run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation, Slerp
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import graphics_transforms as gt  # noqa: E402
+
+
+def best_of(fns, repeats):
+    """Best wall time in ms of each callable, interleaving them in every repeat."""
+    times = [[] for _ in fns]
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            fn()
+            times[i].append(time.perf_counter() - t0)
+    return [min(ts) * 1e3 for ts in times]
+
+
+def available(name):
+    fn = getattr(gt, name, None)
+    if fn is None:
+        return None, f"graphics_transforms.{name} does not exist yet (placeholder module)"
+    return fn, None
+
+
+def to_scipy(q):
+    return Rotation.from_quat(np.roll(q, -1, axis=-1))
+
+
+# --------------------------------------------------------------------------- rows
+def row_transform_points(n, rng):
+    fn, why = available("transform_points")
+    if fn is None:
+        return why
+    R = Rotation.random(random_state=1).as_matrix()
+    t = rng.normal(size=3)
+    M = np.eye(4)
+    M[:3, :3], M[:3, 3] = R, t
+    P = rng.normal(size=(n, 3))
+    ours = lambda: fn(M, P)  # noqa: E731
+    ref = lambda: P @ R.T + t  # noqa: E731
+    np.testing.assert_allclose(ours(), ref(), atol=1e-12)
+    return ours, ref
+
+
+def row_quat_rotate(n, rng):
+    fn, why = available("quat_rotate")
+    if fn is None:
+        return why
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    r = to_scipy(q)
+    v = rng.normal(size=(n, 3))
+    ours = lambda: fn(q, v)  # noqa: E731
+    ref = lambda: r.apply(v)  # noqa: E731
+    np.testing.assert_allclose(ours(), ref(), atol=1e-12)
+    return ours, ref
+
+
+def row_quat_multiply(n, rng):
+    fn, why = available("quat_multiply")
+    if fn is None:
+        return why
+    p = rng.normal(size=(n, 4))
+    q = rng.normal(size=(n, 4))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    r1, r2 = to_scipy(p), to_scipy(q)  # built beforehand: only the product is timed
+    ours = lambda: fn(p, q)  # noqa: E731
+    ref = lambda: r1 * r2  # noqa: E731
+    a, b = ours(), np.roll(ref().as_quat(), 1, axis=-1)
+    np.testing.assert_allclose(np.abs(np.sum(a * b, axis=-1)), 1.0, atol=1e-12)
+    return ours, ref
+
+
+def row_fixed_angles(n, rng):
+    fn, why = available("fixed_angles_matrix")
+    if fn is None:
+        return why
+    ang = rng.uniform(-np.pi, np.pi, size=(n, 3))
+    x, y, z = (np.ascontiguousarray(ang[:, i]) for i in range(3))
+    ours = lambda: fn(x, y, z)  # noqa: E731
+    ref = lambda: Rotation.from_euler("xyz", ang).as_matrix()  # noqa: E731
+    np.testing.assert_allclose(ours(), ref(), atol=1e-12)
+    return ours, ref
+
+
+def row_slerp(n, rng):
+    fn, why = available("slerp")
+    if fn is None:
+        return why
+    keys = rng.normal(size=(2, 4))
+    keys /= np.linalg.norm(keys, axis=1, keepdims=True)
+    t = np.linspace(0.0, 1.0, n)
+    sl = Slerp([0.0, 1.0], to_scipy(keys))  # built beforehand: only the evaluation is timed
+    ours = lambda: fn(keys[0], keys[1], t)  # noqa: E731
+    ref = lambda: sl(t)  # noqa: E731
+    a, b = ours(), np.roll(ref().as_quat(), 1, axis=-1)
+    np.testing.assert_allclose(np.abs(np.sum(a * b, axis=-1)), 1.0, atol=1e-12)
+    return ours, ref
+
+
+ROWS = [
+    ("transform_points (1 matrix, N points) vs P @ R.T + t", row_transform_points, 1.5),
+    ("quat_rotate (1 quat, N vectors) vs Rotation.apply", row_quat_rotate, 1.0),
+    ("quat_multiply (N pairs) vs Rotation * Rotation", row_quat_multiply, 1.0),
+    ("fixed_angles_matrix (N) vs from_euler('xyz').as_matrix", row_fixed_angles, 0.5),
+    ("slerp (2 keys, N times) vs Slerp", row_slerp, 0.25),
+]
+
+
+def import_time_ms(repeats):
+    """``import graphics_transforms`` in a fresh interpreter, minus bare start-up."""
+    def run(code):
+        ts = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT,
+                           env={**os.environ, "PYTHONPATH": str(ROOT)})
+            ts.append(time.perf_counter() - t0)
+        return min(ts) * 1e3
+    bare = run("pass")
+    ours = run("import graphics_transforms")
+    numpy_only = run("import numpy")
+    # views libraries must not be pulled in by the core
+    heavy = subprocess.run(
+        [sys.executable, "-c",
+         "import sys, graphics_transforms; print(','.join(m for m in "
+         "('pyvista', 'vtk', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules))"],
+        check=True, cwd=ROOT, capture_output=True, text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout.strip()
+    return ours - bare, numpy_only - bare, heavy
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=10**6, help="items per operation (default 10^6)")
+    ap.add_argument("--repeats", type=int, default=7, help="repeats, best kept (default 7)")
+    args = ap.parse_args(argv)
+
+    print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
+          f"{platform.machine()}, {os.cpu_count()} cpus")
+    blas = {k: os.environ[k] for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE",
+                                       "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS") if k in os.environ}
+    print(f"BLAS environment: {blas or 'none of OPENBLAS_CORETYPE/L2_SIZE/NUM_THREADS, OMP_NUM_THREADS set'}")
+    print(f"N = {args.n:,}, best of {args.repeats} repeats (ours and reference interleaved)\n")
+
+    rng = np.random.default_rng(0)
+    header = f"{'operation':<56} | {'ours ms':>8} | {'reference ms':>12} | {'ratio':>6} | {'target':>6} | ok?"
+    print(header)
+    print("-" * len(header))
+    all_ok = True
+    for name, make, target in ROWS:
+        made = make(args.n, rng)
+        if isinstance(made, str):
+            print(f"{name:<56} | skipped: {made}")
+            continue
+        # Fast rows get more repeats (up to 50, about 1 s of timing), so a moment
+        # of load from other processes does not decide the minimum.
+        t0 = time.perf_counter()
+        made[0](), made[1]()
+        reps = max(args.repeats, min(50, int(1.0 / max(time.perf_counter() - t0, 1e-3))))
+        ours_ms, ref_ms = best_of(made, reps)
+        ratio = ours_ms / ref_ms
+        ok = ratio <= target
+        all_ok &= ok
+        print(f"{name:<56} | {ours_ms:8.2f} | {ref_ms:12.2f} | {ratio:6.3f} | "
+              f"{'<= ' + str(target):>6} | {'ok' if ok else 'SLOW'}")
+
+    imp, numpy_imp, heavy = import_time_ms(max(args.repeats, 5))
+    ok = imp <= 100 and not heavy
+    all_ok &= ok
+    print(f"{'import graphics_transforms (fresh process - bare python)':<56} | {imp:8.1f} | "
+          f"{'(numpy ' + format(numpy_imp, '.1f') + ')':>12} | {'':>6} | {'<= 100':>6} | "
+          f"{'ok' if ok else 'SLOW'}")
+    print(f"\nmodules outside numpy (views stack, scipy) loaded by the core import: {heavy or 'none'}")
+    print("all targets met" if all_ok else "SOME TARGETS MISSED")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
