@@ -106,3 +106,185 @@ def test_ray_mesh_matches_pyvista_ray_trace():
             np.testing.assert_allclose(mine.point, pts, atol=1e-5)
             assert mine.triangle == cells[0]
     assert hits > 5
+
+
+# ----------------------------------------------------------------------------- the demo
+sp = pytest.importorskip("graphics_transforms.views.spaces")
+
+
+@pytest.fixture(scope="module")
+def demo():
+    from graphics_transforms import views
+
+    views.setup()
+    mesh = views.models.aircraft()
+    verts, faces, rgb = sp.mesh_arrays(mesh)
+    model = gt.translate(0, 0.5, 0) @ gt.rotate_y(np.radians(30))
+    ctl = sp.SpacesController(verts, faces, model=model)
+    scene = views.Scene(distance=25)
+    world = sp.WorldActors(scene, mesh, ctl)
+    view = views.LiveView(scene, orbit=False)
+    panel = sp.ImagePanel(ctl, rgb, sp.CameraRender(mesh, ctl))
+    controls = sp.spaces_controls(ctl)
+    note = views.StatusLine()
+
+    def update(**values):
+        if ctl.set(**values):
+            note.info(ctl.summary())
+        else:
+            note.error(ctl.note)
+        world.update()
+        panel.update()
+
+    views.connect(controls, update, view)
+    box = sp.spaces_layout(view, panel, sp.control_columns(controls), note)
+    return dict(ctl=ctl, scene=scene, view=view, panel=panel, controls=controls, note=note,
+                box=box, verts=verts, faces=faces)
+
+
+def _assert_scene_finite(scene):
+    for name, M in scene.matrices.items():
+        assert np.all(np.isfinite(M)), name
+    for name in scene.actors:
+        assert np.all(np.isfinite(scene.matrix(name))), name
+
+
+def test_demo_initial_state(demo):
+    ctl = demo["ctl"]
+    assert ctl.note == "" and not demo["note"].is_error
+    assert "gt-main-slider" in demo["controls"]["eye_x"]._dom_classes
+    assert "gt-view3d" in demo["view"].image._dom_classes
+    # the camera frame arrows sit at the eye, placed with V^-1
+    np.testing.assert_allclose(demo["scene"].matrix("camera")[:3, 3], ctl.eye, atol=1e-9)
+    # the static PNG of the panel shows both pictures side by side
+    bundle = demo["box"]._repr_mimebundle_()
+    assert "image/png" in bundle and bundle["text/plain"].startswith("[3D view")
+
+
+def test_main_slider_moves_the_3d_view(demo):
+    view, s = demo["view"], demo["controls"]["eye_x"]
+    before, frames = view.image.value, view.frames_pushed
+    s.value = s.value - 3.0
+    assert view.frames_pushed == frames + 1
+    assert view.image.value != before
+    np.testing.assert_allclose(demo["scene"].matrix("camera")[:3, 3], demo["ctl"].eye, atol=1e-9)
+
+
+def test_every_control_swept_without_errors_or_nan(demo):
+    from graphics_transforms.views import live
+
+    live.ERRORS.clear()
+    ctl, controls = demo["ctl"], demo["controls"]
+    for name, w in controls.items():
+        start = w.value
+        if name == "up":
+            values = [v for _, v in w.options]
+        else:
+            values = list(np.linspace(w.min, w.max, 5))
+        for v in values:
+            w.value = v
+            assert not live.ERRORS, (name, v, live.ERRORS)
+            _assert_scene_finite(demo["scene"])
+            for k in ("view", "proj", "camera_to_world"):
+                assert np.all(np.isfinite(getattr(ctl, k)))
+        w.value = start
+    assert not live.ERRORS
+
+
+def test_singular_positions_are_explained_not_raised(demo):
+    from graphics_transforms.views import live
+
+    live.ERRORS.clear()
+    c, ctl, note = demo["controls"], demo["ctl"], demo["note"]
+    saved = {k: w.value for k, w in c.items()}
+    # looking straight down the y axis with the default up hint: the camera's gimbal lock
+    for k, v in dict(coi_x=0.0, coi_y=0.0, coi_z=0.0, eye_y=6.0, eye_x=0.0).items():
+        c[k].value = v
+    good_view = ctl.view.copy()
+    c["eye_z"].value = 0.0
+    assert "parallel to up" in ctl.note and note.is_error
+    np.testing.assert_allclose(ctl.view, good_view)  # the last valid state is kept
+    c["up"].value = sp.UP_HINTS["-z"]  # the remedy: another up hint
+    assert ctl.note == "" and not note.is_error
+    # EYE on the COI
+    c["eye_y"].value = 0.0
+    assert "different points" in ctl.note
+    c["eye_y"].value = 6.0
+    # near beyond far
+    c["near"].value, c["far"].value = 10.0, 1.0
+    assert "near < far" in ctl.note
+    assert not live.ERRORS
+    _assert_scene_finite(demo["scene"])
+    for k, v in saved.items():
+        c[k].value = v
+    assert ctl.note == ""
+
+
+def test_demo_ray_hits_the_aircraft_where_pyvista_does(demo):
+    ctl, c = demo["ctl"], demo["controls"]
+    # aim at the projected centre of the fuselage: the ray must hit the aircraft
+    px, py = ctl.trace([0.0, 0.0, 0.0])["pixel"]
+    c["px"].value, c["py"].value = int(px), int(py)
+    hit = ctl.ray["hit"]
+    assert hit
+    o_w, d_w = ctl.ray["world"]
+    mesh = pv.PolyData(ctl.world_vertices, np.hstack([np.full((len(ctl.faces), 1), 3), ctl.faces]))
+    pts, cells = mesh.ray_trace(o_w, o_w + 50 * d_w, first_point=True)
+    np.testing.assert_allclose(ctl.ray["hit_world"], pts, atol=1e-5)
+    assert int(hit.triangle) == int(cells[0])
+
+
+def test_controller_trace_matches_project_points(demo):
+    ctl = demo["ctl"]
+    p = demo["verts"][5]
+    tr = ctl.trace(p)
+    np.testing.assert_allclose(tr["world"], gt.transform_points(ctl.model, p))
+    np.testing.assert_allclose(tr["ndc"], tr["clip"][:3] / tr["clip"][3])
+    np.testing.assert_allclose(tr["pixel"], (ctl.viewport @ np.append(tr["ndc"], 1))[:2])
+
+
+# ----------------------------------------------------------------------------- checkers
+def test_check_camera_frame_names_the_mistakes():
+    eye, coi = [2.0, 1.0, 5.0], [0.0, 1.0, 0.0]
+    u, v, w = gt.camera_frame(eye, coi)
+    assert sp.check_camera_frame((u, v, w), eye, coi)
+    assert "points down" in sp.check_camera_frame((u, -v, w), eye, coi).message
+    bu, bv, bw = gt.camera_frame_book(eye, coi)
+    assert "as printed" in sp.check_camera_frame((bu, bv, bw), eye, coi).message
+    assert "COI − EYE" in sp.check_camera_frame((-u, v, -w), eye, coi).message
+    assert "u points left" in sp.check_camera_frame((-u, v, w), eye, coi).message
+    assert "unit length" in sp.check_camera_frame((2 * u, v, 3 * w), eye, coi).message
+    assert "three 3-vectors" in sp.check_camera_frame((u, v), eye, coi).message
+    assert not sp.check_camera_frame(None, eye, coi)
+
+
+def test_check_pixel_names_the_mistakes():
+    args = dict(point=[0.5, 0.8, -1.0], eye=[3, 2, 6], coi=[0, 0, 0], fov=np.radians(45),
+                near=1.0, far=20.0, size=(320, 240))
+    V = gt.view_matrix(args["eye"], args["coi"])
+    P = gt.perspective_matrix(args["fov"], 320 / 240, 1.0, 20.0)
+    pr = gt.project_points(args["point"], V, P, gt.viewport_matrix(320, 240))
+    assert sp.check_pixel(pr.pixels, **args)
+    assert "upwards" in sp.check_pixel([pr.pixels[0], 240 - pr.pixels[1]], **args).message
+    assert "NDC" in sp.check_pixel(pr.ndc[:2], **args).message
+    assert "divide" in sp.check_pixel(
+        (gt.viewport_matrix(320, 240) @ np.append(pr.clip[:3], 1))[:2], **args).message
+    assert "swapped" in sp.check_pixel(pr.pixels[::-1], **args).message
+
+
+def test_check_object_direction_names_the_mistakes():
+    M = gt.translate(1, 2, 3) @ gt.rotate_y(0.7) @ gt.scale(2.0, 1.0, 0.5)  # non-uniform
+    d = np.array([0.0, -0.6, -0.8])
+    Minv = np.linalg.inv(M)
+    right = Minv[:3, :3] @ d
+    right = right / np.linalg.norm(right)
+    assert sp.check_object_direction(right, M, d)
+    assert "not its inverse" in sp.check_object_direction(
+        (M[:3, :3] @ d) / np.linalg.norm(M[:3, :3] @ d), M, d).message
+    assert "translation" in sp.check_object_direction(
+        gt.transform_points(Minv, d) / np.linalg.norm(gt.transform_points(Minv, d)), M, d).message
+    assert "unit length" in sp.check_object_direction(Minv[:3, :3] @ d, M, d).message
+    t = M[:3, :3].T @ d
+    assert "transpose" in sp.check_object_direction(t / np.linalg.norm(t), M, d).message
+    it = np.linalg.inv(M[:3, :3]).T @ d
+    assert "normals" in sp.check_object_direction(it / np.linalg.norm(it), M, d).message

@@ -38,6 +38,8 @@ __all__ = [
     "WorldActors",
     "SpacesPanel",
     "spaces_layout",
+    "spaces_controls",
+    "control_columns",
     "mesh_arrays",
     "pipeline_diagram",
     "check_camera_frame",
@@ -330,7 +332,7 @@ def _new_figure(w_in: float, h_in: float, dpi: int = 100):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(w_in, h_in), dpi=dpi)
+    fig = Figure(figsize=(w_in, h_in), dpi=dpi, layout="none")  # fixed axes: no tight_layout per frame
     FigureCanvasAgg(fig)
     return fig
 
@@ -416,9 +418,11 @@ class ImagePanel:
             self._widget.value = self.png()
 
     def png(self) -> bytes:
-        buf = io.BytesIO()
-        self.fig.savefig(buf, format="png", dpi=self.fig.dpi)
-        return buf.getvalue()
+        """The figure as PNG bytes (one Agg draw, Pillow's fast PNG encoder)."""
+        from .scene import encode_png
+
+        self.fig.canvas.draw()
+        return encode_png(np.asarray(self.fig.canvas.buffer_rgba())[..., :3].copy())
 
     @property
     def widget(self):
@@ -431,6 +435,69 @@ class ImagePanel:
 
     def _repr_png_(self) -> bytes:
         return self.png()
+
+
+# --------------------------------------------------------------------------- controls
+#: Slider ranges of the demo: (min, max, step).
+RANGES = {
+    "eye": (-10.0, 10.0, 0.1),
+    "coi": (-3.0, 3.0, 0.1),
+    "fov": (5.0, 150.0, 1.0),  # degrees in the UI, radians for the controller
+    "near": (0.1, 10.0, 0.1),
+    "far": (1.0, 40.0, 0.5),
+}
+
+
+def spaces_controls(ctl: SpacesController) -> dict:
+    """The demo's widgets, named as :meth:`SpacesController.set` expects them.
+
+    ``eye_x, eye_y, eye_z, coi_x, coi_y, coi_z`` (FloatSliders), ``fov``
+    (an :class:`~graphics_transforms.views.AngleSlider`: degrees shown,
+    radians delivered), ``near``, ``far``, ``up`` (a Dropdown of
+    :data:`UP_HINTS`), ``px``, ``py`` (the picked pixel). ``eye_x`` is marked as
+    the notebook's main slider (CSS class ``gt-main-slider``).
+    """
+    import ipywidgets as W
+
+    from .widgets import angle_slider, main_slider
+
+    style = {"description_width": "70px"}
+    lay = W.Layout(width="300px")
+
+    def fs(desc, value, rng, fmt=".1f"):
+        lo, hi, st = rng
+        return W.FloatSlider(value=float(np.clip(value, lo, hi)), min=lo, max=hi, step=st,
+                             description=desc, readout_format=fmt, continuous_update=True,
+                             style=style, layout=lay)
+
+    p = ctl.params
+    c = {}
+    for i, ax in enumerate("xyz"):
+        c[f"eye_{ax}"] = fs(f"EYE {ax}", p["eye"][i], RANGES["eye"])
+    for i, ax in enumerate("xyz"):
+        c[f"coi_{ax}"] = fs(f"COI {ax}", p["coi"][i], RANGES["coi"])
+    lo, hi, st = RANGES["fov"]
+    c["fov"] = angle_slider("fov", float(np.degrees(p["fov"])), lo, hi, st)
+    c["near"] = fs("near", p["near"], RANGES["near"])
+    c["far"] = fs("far", p["far"], RANGES["far"])
+    up_opts = [(k, v) for k, v in UP_HINTS.items()]
+    current = next((v for k, v in up_opts if np.allclose(v, p["up"])), up_opts[0][1])
+    c["up"] = W.Dropdown(options=up_opts, value=current, description="up hint", style=style,
+                         layout=lay)
+    w, h = ctl.size
+    c["px"] = W.IntSlider(value=p["pixel"][0], min=0, max=w - 1, description="pixel x",
+                          continuous_update=True, style=style, layout=lay)
+    c["py"] = W.IntSlider(value=p["pixel"][1], min=0, max=h - 1, description="pixel y",
+                          continuous_update=True, style=style, layout=lay)
+    main_slider(c["eye_x"])
+    return c
+
+
+def control_columns(controls: dict) -> list[list]:
+    """The widgets of :func:`spaces_controls` in three columns: EYE + up hint, COI, lens + pixel."""
+    return [[controls[k] for k in ("eye_x", "eye_y", "eye_z", "up")],
+            [controls[k] for k in ("coi_x", "coi_y", "coi_z")],
+            [controls[k] for k in ("fov", "near", "far", "px", "py")]]
 
 
 # --------------------------------------------------------------------------- layout
