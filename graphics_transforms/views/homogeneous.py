@@ -44,6 +44,7 @@ __all__ = [
     "BasicTransformView",
     "PivotView",
     "PlacementView",
+    "PoseView",
     "matrix_text",
     "equation_html",
     "check_composition",
@@ -894,3 +895,26 @@ class PlacementView(_Demo):
                      [self.text])
         self.matrix_a.layout.margin = "0 24px 0 0"
         self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b]))
+
+
+class PoseView(_Demo):
+    """A still live view of the aircraft placed by ``M`` (exercise 2), with a marker at ``target``.
+
+    No sliders; drag to orbit. ``M`` must be finite (a wrong but finite answer
+    is drawn as it is, so a student can see what their matrix does).
+    """
+
+    def __init__(self, M, target=None):
+        import pyvista as pv
+
+        from . import layout
+        from .live import LiveView
+
+        self.scene, models = _base_scene(azimuth=-40.0, elevation=25.0, distance=11.0)
+        self.scene.add_mesh(models.aircraft(1.6), name="plane", matrix=M)
+        if target is not None:
+            ball = models.colored(pv.Sphere(radius=0.15), "nose")
+            self.scene.add_mesh(ball, name="target", matrix=_t.translate(target))
+        self.view = LiveView(self.scene)
+        self.controls = {}
+        self.panel = layout(self.view, [])

@@ -110,12 +110,13 @@ def aircraft(length: float = 3.0) -> pv.PolyData:
                             height=2.3 * s, resolution=24), "body"),
         colored(pv.Cone(center=(0, 0, 1.3 * s), direction=(0, 0, 1), height=0.6 * s,
                         radius=0.22 * s, resolution=24), "nose"),
+        # a low wing (below the x axis, so a world triad's x arrow stays visible);
         # cockpit bump on top (+y) so "up" reads even without the fin
         colored(pv.Sphere(radius=0.16 * s, center=(0, 0.17 * s, 0.55 * s),
                           theta_resolution=12, phi_resolution=8), (40, 40, 60)),
-        colored(pv.Box(bounds=(-1.7 * s, 1.7 * s, -0.03 * s, 0.03 * s, -0.2 * s, 0.35 * s)), "wing"),
-        colored(pv.Box(bounds=(1.7 * s, 2.0 * s, -0.04 * s, 0.04 * s, -0.2 * s, 0.35 * s)), "port"),
-        colored(pv.Box(bounds=(-2.0 * s, -1.7 * s, -0.04 * s, 0.04 * s, -0.2 * s, 0.35 * s)), "starboard"),
+        colored(pv.Box(bounds=(-1.7 * s, 1.7 * s, -0.14 * s, -0.08 * s, -0.2 * s, 0.35 * s)), "wing"),
+        colored(pv.Box(bounds=(1.7 * s, 2.0 * s, -0.15 * s, -0.07 * s, -0.2 * s, 0.35 * s)), "port"),
+        colored(pv.Box(bounds=(-2.0 * s, -1.7 * s, -0.15 * s, -0.07 * s, -0.2 * s, 0.35 * s)), "starboard"),
         colored(pv.Box(bounds=(-0.7 * s, 0.7 * s, -0.025 * s, 0.025 * s, -1.3 * s, -1.0 * s)), "wing"),
         colored(pv.Box(bounds=(-0.03 * s, 0.03 * s, 0.0, 0.8 * s, -1.3 * s, -0.9 * s)), "tail"),
     ]

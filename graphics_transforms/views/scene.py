@@ -55,7 +55,9 @@ class Scene:
         (azimuth about world +y, 0 = camera on +z; elevation above the xz plane).
     distance : float, optional
         Camera distance; default fits every actor's bounds at the first render.
-    focal_point : array_like, shape (3,)
+    focal_point : array_like, shape (3,), or "auto"
+        The point the camera orbits (default the origin); ``"auto"``: the
+        centre of the bounding box of the scene at the first render.
 
     Notes
     -----
@@ -73,10 +75,12 @@ class Scene:
         self.plotter = pv.Plotter(off_screen=True, window_size=list(self.size))
         self.actors: dict[str, object] = {}
         self.matrices: dict[str, np.ndarray] = {}
+        self.meshes: dict[str, object] = {}
         self.thread = threading.get_ident()  # the thread that owns the GL context
         self.home = dict(azimuth=float(azimuth), elevation=float(elevation),
                          distance=None if distance is None else float(distance),
-                         focal_point=np.asarray(focal_point, dtype=float))
+                         focal_point=None if isinstance(focal_point, str) and focal_point == "auto"
+                         else np.asarray(focal_point, dtype=float))
         self._orbit = dict(self.home)
         self._lock = threading.RLock()
         self.frames = 0
@@ -102,6 +106,7 @@ class Scene:
         with self._lock:
             actor = self.plotter.add_mesh(mesh, name=name, **opts)
             self.actors[name] = actor
+            self.meshes[name] = mesh
             self.set_matrix(name, np.eye(4) if matrix is None else matrix)
         return actor
 
@@ -139,18 +144,32 @@ class Scene:
         with self._lock:
             self.plotter.remove_actor(actor)
             del self.actors[name]
+            self.meshes.pop(name, None)
             self.matrices.pop(name, None)
 
     # -- camera -----------------------------------------------------------
+    def _visible_points(self) -> np.ndarray:
+        chunks = []
+        for name, mesh in self.meshes.items():
+            if not self.actors[name].GetVisibility() or mesh.n_points == 0:
+                continue
+            M = self.matrices.get(name, np.eye(4))
+            chunks.append(np.asarray(mesh.points, dtype=float) @ M[:3, :3].T + M[:3, 3])
+        return np.vstack(chunks) if chunks else np.zeros((1, 3))
+
     def _fit_distance(self) -> float:
-        b = np.array(self.plotter.bounds, dtype=float).reshape(3, 2)
-        if not np.all(np.isfinite(b)) or np.any(b[:, 1] < b[:, 0]):
-            return 6.0
+        """Distance at which a sphere about the focal point holding every
+        visible point (under its current matrix) fills the view."""
+        pts = self._visible_points()
+        if self._orbit["focal_point"] is None:  # "auto": centre of the bounding box
+            f = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+            self._orbit["focal_point"] = self.home["focal_point"] = f
         f = self._orbit["focal_point"]
-        corners = np.array(np.meshgrid(*b)).reshape(3, -1).T
-        radius = float(np.linalg.norm(corners - f, axis=1).max())
+        radius = float(np.linalg.norm(pts - f, axis=1).max())
+        if not np.isfinite(radius) or radius <= 0:
+            radius = 3.0
         view_angle = np.radians(self.plotter.camera.view_angle)
-        return max(radius, 0.5) / np.sin(view_angle / 2) * 0.72
+        return max(radius, 0.5) / np.sin(view_angle / 2) * 1.0
 
     def orbit(self, azimuth: float | None = None, elevation: float | None = None,
               distance: float | None = None, d_azimuth: float = 0.0, d_elevation: float = 0.0,
@@ -179,6 +198,10 @@ class Scene:
 
     def _apply_camera(self) -> None:
         o = self._orbit
+        if o["focal_point"] is None:
+            d = self._fit_distance()  # also fixes the automatic focal point
+            if o["distance"] is None:
+                o["distance"] = self.home["distance"] = d
         if o["distance"] is None:
             o["distance"] = self.home["distance"] = self._fit_distance()
         az, el = np.radians(o["azimuth"]), np.radians(o["elevation"])
