@@ -421,7 +421,8 @@ def plot_projections(direction, ax=None):
     Right: the direction after that rotation, ``(dx, 0, r)``, in the x-z plane
     (FIGURE 12), and its angle β from z (the y rotation).
 
-    Returns the matplotlib figure.
+    Returns the matplotlib figure, closed in pyplot (as in :mod:`.plots`), so it
+    shows exactly once: as the cell's last expression.
     """
     import matplotlib.pyplot as plt
 
@@ -429,6 +430,7 @@ def plot_projections(direction, ax=None):
     d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
     if ax is None:
         fig, ax = plt.subplots(1, 2, figsize=(8, 3.8))
+        plt.close(fig)  # returned, displayed once by the caller
     else:
         fig = ax[0].figure
     psi, beta = -float(a.x_angle), float(a.y_angle)
@@ -443,9 +445,9 @@ def plot_projections(direction, ax=None):
         axis.axvline(0, color="0.6", lw=0.8)
         axis.add_patch(plt.Circle((0, 0), 1, fill=False, color="0.85", lw=0.8))
         axis.annotate("", xy=(h, v), xytext=(0, 0),
-                      arrowprops=dict(arrowstyle="-|>", color="C1", lw=2))
+                      arrowprops=dict(arrowstyle="-|>", color="#ff7f0e", lw=2))
         t = np.linspace(0, ang, 30)
-        axis.plot(0.35 * np.cos(t), 0.35 * np.sin(t), color="C0")
+        axis.plot(0.35 * np.cos(t), 0.35 * np.sin(t), color="#1f77b4")
         axis.set_xlim(-1.15, 1.15)
         axis.set_ylim(-1.15, 1.15)
         axis.set_aspect("equal")
@@ -473,7 +475,7 @@ def check_composition(answer, *, scale_xyz, angle, offset) -> Feedback:
     S, R, T = _t.scale(*scale_xyz), _t.rotate_y(angle), _t.translate(offset)
     mistakes = common_matrix_mistakes(
         build, angle, reversed_build=lambda th: _t.compose(S, _t.rotate_y(th), T))
-    mistakes[REVERSED_MSG + " (you wrote S·R·T)"] = mistakes.pop(REVERSED_MSG)
+    mistakes[REVERSED_MSG + "; you wrote S·R·T"] = mistakes.pop(REVERSED_MSG)
     mistakes[
         "the rotation acts after the translation (R·T·S): the aircraft swings about the "
         "world origin instead of turning in place"] = _t.compose(R, T, S)
