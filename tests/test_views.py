@@ -422,3 +422,15 @@ def test_plots_return_figures():
     assert fig2.axes[0].lines[3].get_ydata()[0] == pytest.approx(np.degrees(1.0))
     with pytest.raises(ValueError, match="shape"):
         views.plot_error_curve(x, np.zeros(3))
+
+
+def test_encode_png_round_trip():
+    from graphics_transforms.views.scene import encode_png
+
+    rng = np.random.default_rng(1)
+    for shape in [(1, 1, 3), (5, 3, 3), (120, 160, 3), (4, 7, 4)]:
+        a = rng.integers(0, 256, shape, dtype=np.uint8)
+        np.testing.assert_array_equal(decode(encode_png(a)) if shape[2] == 3 else
+                                      np.asarray(__import__("PIL.Image").Image.open(io.BytesIO(encode_png(a)))), a)
+    with pytest.raises(ValueError, match="uint8"):
+        encode_png(np.zeros((2, 2, 3)))

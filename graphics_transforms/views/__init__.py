@@ -113,11 +113,16 @@ __all__ = ["setup", "environment", *sorted(_LAZY), *sorted(_SUBMODULES)]
 
 
 def __getattr__(name: str):
-    if name in _SUBMODULES:
-        return _import_module(f".{name}", __name__)
     if name in _LAZY:
         mod = _import_module(f".{_LAZY[name]}", __name__)
         return getattr(mod, name)
+    if not name.startswith("_"):
+        # any submodule (models, plots, and the per-notebook modules such as
+        # spaces or homogeneous) is importable as an attribute
+        from importlib.util import find_spec
+
+        if find_spec(f"{__name__}.{name}") is not None:
+            return _import_module(f".{name}", __name__)
     raise AttributeError(f"module 'graphics_transforms.views' has no attribute {name!r}")
 
 

@@ -1,0 +1,129 @@
+#!/usr/bin/env python
+"""Kernel-side cost of one live-view update: slider change -> new PNG in the Image widget.
+
+For each size, the pilot's scene (world triad + aircraft, notebook 00) is wired
+exactly as a notebook wires it (``views.connect``), then the main slider's
+``.value`` is changed 100 times:
+
+- ``main``: on the main thread (what a cell or nbval does): the update runs
+  synchronously; the time is ``slider.value = v`` -> ``image.value`` set.
+- ``thread``: from a worker thread (what JupyterLab's comm subshell does): the
+  time is from the set on the worker to the frame pushed by the main loop
+  (``call_soon_threadsafe`` hop included).
+
+Reports median and p95 in ms (target at the default size: median <= 20 ms,
+p95 <= 50 ms) and the PNG size. Not a test: run by hand (``make bench``);
+results also go to ``benchmarks/results/bench_views.json`` (git-ignored).
+
+    python benchmarks/bench_views.py [--n 100] [--sizes 400x300,480x360,800x600]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import pathlib
+import platform
+import threading
+import time
+
+import numpy as np
+
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+from graphics_transforms import views  # noqa: E402
+from graphics_transforms.views import models  # noqa: E402
+
+
+def build(size):
+    scene = views.Scene(size=size)
+    scene.add_mesh(models.axes_triad(2.2), name="world")
+    scene.add_mesh(models.aircraft(), name="plane")
+    view = views.LiveView(scene)
+    plane = views.FixedAnglesController()
+    yaw = views.main_slider(views.angle_slider("yaw y", 0))
+
+    def update(yaw):
+        plane.set(y=yaw)
+        scene.set_matrix("plane", plane.matrix)
+
+    views.connect({"yaw": yaw}, update, view)
+    return scene, view, yaw
+
+
+def values(n):
+    # distinct values sweeping the range, so every update really changes the frame
+    return [float(v) for v in np.round(np.linspace(-179, 179, n) + 0.5, 1)]
+
+
+def bench_main(size, n):
+    scene, view, yaw = build(size)
+    for v in (10, 20, 30):  # warm-up
+        yaw.value = v
+    ts = []
+    for v in values(n):
+        t0 = time.perf_counter()
+        yaw.value = v
+        ts.append(time.perf_counter() - t0)
+    png = len(view.image.value)
+    scene.close()
+    return np.array(ts) * 1e3, png
+
+
+def bench_thread(size, n):
+    async def main():
+        scene, view, yaw = build(size)
+        ts = []
+        for v in [10.0, 20.0, 30.0] + values(n):
+            done = asyncio.Event()
+            pushed = view.frames_pushed
+            loop = asyncio.get_running_loop()
+
+            def watch(change, done=done, pushed=pushed):
+                if view.frames_pushed >= pushed:
+                    loop.call_soon_threadsafe(done.set)
+
+            view.image.observe(watch, names="value")
+            t0 = time.perf_counter()
+            th = threading.Thread(target=lambda v=v: setattr(yaw, "value", v))
+            th.start()
+            await asyncio.wait_for(done.wait(), 5)
+            ts.append(time.perf_counter() - t0)
+            view.image.unobserve(watch, names="value")
+            th.join()
+        png = len(view.image.value)
+        scene.close()
+        return np.array(ts[3:]) * 1e3, png
+
+    return asyncio.run(main())
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--n", type=int, default=100)
+    ap.add_argument("--sizes", default="400x300,480x360,800x600")
+    args = ap.parse_args(argv)
+    views.setup()
+    rows = []
+    print(f"views update latency, {args.n} changes each ({platform.node()}, {os.cpu_count()} cpus)")
+    print(f"{'size':>9} {'path':>7} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} {'png KB':>7}")
+    for s in args.sizes.split(","):
+        size = tuple(int(v) for v in s.split("x"))
+        for path, fn in (("main", bench_main), ("thread", bench_thread)):
+            ts, png = fn(size, args.n)
+            row = {"size": s, "path": path, "median_ms": float(np.median(ts)),
+                   "p95_ms": float(np.percentile(ts, 95)), "max_ms": float(ts.max()),
+                   "png_bytes": png, "n": args.n}
+            rows.append(row)
+            print(f"{s:>9} {path:>7} {row['median_ms']:10.1f} {row['p95_ms']:8.1f} "
+                  f"{row['max_ms']:8.1f} {png / 1024:7.1f}")
+    out = pathlib.Path(__file__).resolve().parent / "results"
+    out.mkdir(exist_ok=True)
+    (out / "bench_views.json").write_text(json.dumps(rows, indent=1))
+    return rows
+
+
+if __name__ == "__main__":
+    main()
