@@ -89,6 +89,20 @@ def row_quat_rotate(n, rng):
     return ours, ref
 
 
+def row_quat_rotate_unchecked(n, rng):
+    fn, why = available("quat_rotate")
+    if fn is None:
+        return why
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    r = to_scipy(q)
+    v = rng.normal(size=(n, 3))
+    ours = lambda: fn(q, v, check_finite=False)  # noqa: E731
+    ref = lambda: r.apply(v)  # noqa: E731
+    np.testing.assert_allclose(ours(), ref(), atol=1e-12)
+    return ours, ref
+
+
 def row_quat_multiply(n, rng):
     fn, why = available("quat_multiply")
     if fn is None:
@@ -135,6 +149,7 @@ def row_slerp(n, rng):
 ROWS = [
     ("transform_points (1 matrix, N points) vs P @ R.T + t", row_transform_points, 1.5),
     ("quat_rotate (1 quat, N vectors) vs Rotation.apply", row_quat_rotate, 1.0),
+    ("  same, check_finite=False (scipy checks nothing)", row_quat_rotate_unchecked, 1.0),
     ("quat_multiply (N pairs) vs Rotation * Rotation", row_quat_multiply, 1.0),
     ("fixed_angles_matrix (N) vs from_euler('xyz').as_matrix", row_fixed_angles, 0.5),
     ("slerp (2 keys, N times) vs Slerp", row_slerp, 0.25),

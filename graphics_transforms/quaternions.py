@@ -390,7 +390,7 @@ def quat_from_matrix(R) -> np.ndarray:
     return np.where(q[..., :1] < 0, -q, q)
 
 
-def quat_rotate(q, v) -> np.ndarray:
+def quat_rotate(q, v, *, check_finite=True) -> np.ndarray:
     """Rotate vectors: ``v' = q·[0, v]·q⁻¹`` (the modern convention), by **+θ**.
 
     With ``q = quat_from_axis_angle(axis, θ)`` (EQ 27) this turns ``v`` by ``+θ``
@@ -409,19 +409,48 @@ def quat_rotate(q, v) -> np.ndarray:
         Non-zero.
     v : array_like, shape (..., 3)
         Leading dimensions broadcast with those of ``q``.
+    check_finite : bool, keyword-only
+        If True (default), NaN or inf in ``v`` raises ``ValueError``. The test
+        reads ``v`` once more, which costs about a fifth of the rotation of 10^6
+        vectors; pass False (as ``scipy.linalg`` allows) when ``v`` is known to be
+        finite and speed matters. ``q`` is always checked.
 
     Returns
     -------
     v_rot : ndarray, shape broadcast(q[..., 0], v[..., 0]) + (3,)
     """
     q = as_quaternions(q, "q")
-    v = as_vectors(v, "v")
     R = quat_to_matrix(q)
     if q.ndim == 1:
-        # One rotation, many vectors: (R @ Vᵀ)ᵀ is one BLAS call.
+        # One rotation, many vectors: convert once, then (R @ Vᵀ)ᵀ is one BLAS call.
+        v = _large_vectors(v, "v", check_finite)
         flat = v.reshape(-1, 3)
         return (R @ flat.T).T.reshape(v.shape)
+    v = as_vectors(v, "v")
     return np.einsum("...ij,...j->...i", R, v)
+
+
+def _large_vectors(x, name, check_finite=True):
+    """``as_vectors`` with a one-pass finiteness test for big arrays.
+
+    ``np.isfinite(a).all()`` costs as much as the rotation itself at 10^6
+    vectors; the BLAS dot product ``a•a`` reads the array once and is non-finite
+    whenever an entry is (or on overflow, when the full check decides).
+    """
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.size < 4096 or a.ndim < 1 or a.shape[-1] != 3:
+        return as_vectors(x, name)
+    if not check_finite:
+        return a
+    flat = a.reshape(-1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        sq = np.dot(flat, flat)
+    if not np.isfinite(sq):
+        return as_vectors(a, name)  # raises on NaN / inf; passes on mere overflow
+    return a
 
 
 def quat_rotate_book(q, v) -> np.ndarray:

@@ -499,3 +499,30 @@ def test_nlerp_through_zero_raises():
     q = quat_normalize([1, 2, 3, 4])
     with pytest.raises(ValueError, match=r"zero quaternion.*use slerp"):
         nlerp(q, -q, 0.5, shortest=False)
+
+
+def test_quat_rotate_large_input_still_checked():
+    # Big arrays take a faster finiteness test; it must still catch NaN and inf,
+    # and must not reject huge but finite values (where v•v overflows).
+    v = np.ones((5000, 3))
+    q = quat_from_axis_angle([0, 0, 1], 0.5)
+    for bad in (np.nan, np.inf, -np.inf):
+        w = v.copy()
+        w[4321, 1] = bad
+        with pytest.raises(ValueError, match=r"expected finite values in v"):
+            quat_rotate(q, w)
+    huge = np.full((5000, 3), 1e200)
+    np.testing.assert_allclose(quat_rotate(q, huge), to_scipy(q).apply(huge), rtol=1e-12)
+    with pytest.raises(ValueError, match=r"expected v of shape \(\.\.\., 3\), got \(5000, 4\)"):
+        quat_rotate(q, np.ones((5000, 4)))
+
+
+def test_quat_rotate_check_finite_false_skips_only_the_nan_test():
+    q = quat_from_axis_angle([0, 0, 1], 0.5)
+    w = np.ones((5000, 3))
+    w[7, 0] = np.nan
+    with np.errstate(invalid="ignore"):
+        out = quat_rotate(q, w, check_finite=False)
+    assert np.isnan(out[7]).any() and np.all(np.isfinite(np.delete(out, 7, axis=0)))
+    with pytest.raises(ValueError, match=r"expected v of shape"):
+        quat_rotate(q, np.ones((5000, 2)), check_finite=False)
