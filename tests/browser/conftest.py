@@ -136,6 +136,8 @@ def pytest_terminal_summary(terminalreporter):
                  f"max {max(lat):.0f} ms (n={len(lat)})") if lat else "no latency measured"
         px_s = (f"; ->changed screenshot median {sorted(px)[len(px) // 2]:.0f} ms, max "
                 f"{max(px):.0f} ms") if px else ""
+        if "overlap" in r:
+            px_s += f"; min colour overlap {r['overlap']:.2f}"
         tr.write_line(f"{r['mode']:5s} {r['notebook']}: {r.get('status', '?')}; run-all "
                       f"{r.get('run_s', float('nan')):.1f} s; {lat_s}{px_s} (target <= 250 ms)")
         for key in ("blocked", "console_errors", "page_errors"):

@@ -63,9 +63,14 @@ def python_exe() -> str:
     return str(VENV_PYTHON if VENV_PYTHON.exists() else Path(sys.executable))
 
 
+def notebooks_dir() -> Path:
+    """``notebooks/``, or ``$GT_BROWSER_NOTEBOOKS`` (to point the test at other notebooks)."""
+    return Path(os.environ.get("GT_BROWSER_NOTEBOOKS", NOTEBOOKS))
+
+
 def notebook_paths() -> list[Path]:
-    """Every committed notebook, in name order (the test parametrizes over this)."""
-    return sorted(NOTEBOOKS.glob("*.ipynb"))
+    """Every notebook to test, in name order (the test parametrizes over this)."""
+    return sorted(notebooks_dir().glob("*.ipynb"))
 
 
 def free_port() -> int:
@@ -169,6 +174,10 @@ class JupyterLab:
             PYTHONUNBUFFERED="1",
             NO_PROXY="127.0.0.1,localhost",
         )
+        if self.base_url != "/":
+            # what JupyterHub's single-user server puts in the kernel's environment
+            env.update(JUPYTERHUB_SERVICE_PREFIX=self.base_url,
+                       JUPYTERHUB_USER=self.base_url.rstrip("/").rsplit("/", 1)[-1])
         env.pop("DISPLAY", None)
         return env
 
@@ -230,8 +239,9 @@ class JupyterLab:
 
 def copy_notebooks(dest: Path, extra: list[Path] | None = None) -> Path:
     """A temporary copy of ``notebooks/`` (running cells must never touch the committed ones)."""
-    if NOTEBOOKS.is_dir():
-        shutil.copytree(NOTEBOOKS, dest, ignore=shutil.ignore_patterns(
+    src = notebooks_dir()
+    if src.is_dir():
+        shutil.copytree(src, dest, ignore=shutil.ignore_patterns(
             ".ipynb_checkpoints", "__pycache__"), dirs_exist_ok=True)
     dest.mkdir(parents=True, exist_ok=True)
     for p in extra or []:
@@ -292,10 +302,47 @@ widgets.VBox([slider, view])""",
 ]
 
 
-def make_demo_notebook(path: Path) -> Path:
-    """Write a tiny notebook that follows the DOM contract (used to test the harness)."""
+# Broken variants, to check that the test fails when it should (see make_demo_notebook).
+_DEMO_BREAKS = {
+    # the black-view trap of GUIDE section 6: render on the comm thread
+    "direct": ("    if first:\n        loop.call_soon_threadsafe(redraw)",
+               "    redraw()"),
+    # the view never follows the slider
+    "static": ("    if first:\n        loop.call_soon_threadsafe(redraw)", "    pending.clear()"),
+    # the callback raises (lands on iopub, not in a cell output)
+    "callback_error": ("    deg = pending.pop(\"deg\")",
+                       "    deg = pending.pop(\"deg\")\n    if deg > 20: raise ValueError('bad pose')"),
+    # every new frame is black
+    "black": ("    view.value = frame_png()",
+              "    buf = io.BytesIO(); PILImage.new('RGB', (400, 300)).save(buf, 'png')\n"
+              "    view.value = buf.getvalue()"),
+}
+
+
+def make_demo_notebook(path: Path, variant: str = "ok") -> Path:
+    """Write a tiny notebook that follows the DOM contract (used to test the harness).
+
+    ``variant`` other than ``"ok"`` breaks it on purpose: ``direct`` (renders on the comm
+    thread: the black-view trap), ``static``, ``callback_error``, ``black``, ``cell_error``
+    (a cell raises) and ``foreign_port`` (an iframe from another localhost port: fine on a
+    laptop, blocked in hub mode). Run the test against such notebooks with
+    ``GT_BROWSER_NOTEBOOKS=<dir>``; every variant but ``ok`` must fail (``foreign_port``
+    only in hub mode).
+    """
+    sources = list(_DEMO_CELLS)
+    if variant in _DEMO_BREAKS:
+        old, new = _DEMO_BREAKS[variant]
+        assert old in sources[3], variant
+        sources[3] = sources[3].replace(old, new)
+    elif variant == "cell_error":
+        sources.append("# Oops\n1 / 0")
+    elif variant == "foreign_port":
+        sources.append("from IPython.display import IFrame\n"
+                       "IFrame('http://localhost:9/view', width=200, height=100)")
+    elif variant != "ok":
+        raise ValueError(f"unknown demo variant {variant!r}")
     cells = []
-    for i, src in enumerate(_DEMO_CELLS):
+    for i, src in enumerate(sources):
         kind = "markdown" if src.startswith("#") and i == 0 else "code"
         cell = {"cell_type": kind, "metadata": {}, "source": src.splitlines(True), "id": f"c{i}"}
         if kind == "code":
@@ -333,6 +380,24 @@ def frame_stats(png: bytes) -> dict:
             "mean": float(grey.mean())}
 
 
+def colour_overlap(a: bytes, b: bytes) -> float:
+    """Overlap (0..1) of two frames' colour histograms (8 levels per channel).
+
+    Turning a model or orbiting the camera keeps the background and the model's colours,
+    so consecutive frames of one scene overlap a lot (about 0.9 and up); a black, blank or
+    garbage frame (the black-view trap of GUIDE section 6 also yields noise) overlaps a real
+    render by almost nothing (about 0.01 measured).
+    """
+    import numpy as np
+
+    def hist(png):
+        k = load_rgb(png) // 32
+        idx = (k[..., 0] * 64 + k[..., 1] * 8 + k[..., 2]).ravel()
+        return np.bincount(idx, minlength=512) / idx.size
+
+    return float(np.minimum(hist(a), hist(b)).sum())
+
+
 def frame_diff(a: bytes, b: bytes) -> dict:
     """Fraction of pixels that changed (any channel by more than 8 levels) and mean |diff|."""
     import numpy as np
@@ -361,7 +426,9 @@ async (path) => {
     if (t === 'error') window.__gt.errors.push(`${c.ename}: ${c.evalue}\\n` + (c.traceback || []).join('\\n'));
     if (t === 'stream' && c.name === 'stderr') {
       window.__gt.stderr.push(c.text);
-      if (c.text.includes('Traceback')) window.__gt.errors.push(c.text);
+      // a traceback, or the views layer's logged callback failure ("update failed: ValueError: ...")
+      if (c.text.includes('Traceback') || /\\bfailed: \\w*(Error|Exception)\\b/.test(c.text))
+        window.__gt.errors.push(c.text);
     }
   });
   app.shell.activateById(panel.id);
@@ -427,6 +494,10 @@ JS_PROBLEMS = """
   const node = g.panel.node;
   node.querySelectorAll('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')
     .forEach(e => { if (e.textContent.includes('Traceback')) out.push('DOM stderr: ' + e.textContent.slice(0, 400)); });
+  // the views layer's status line (class gt-status) shows callback errors as a warning sign
+  node.querySelectorAll('.gt-status').forEach(e => {
+    if (e.textContent.includes('\u26a0')) out.push('status line: ' + e.textContent.slice(0, 200));
+  });
   node.querySelectorAll('.jp-OutputArea-output').forEach(e => {
     const t = e.textContent;
     if (t.includes('Error displaying widget')) out.push('DOM: ' + t.slice(0, 200));

@@ -32,6 +32,7 @@ KERNEL_TIMEOUT_MS = 60_000  # kernel start
 FRAME_TIMEOUT_MS = 10_000  # one key press to a new frame
 KEY_PRESSES = 5
 MIN_STD, MIN_COLOURS = 3.0, 16  # below this a frame counts as blank / one colour
+MIN_OVERLAP = 0.5  # colour-histogram overlap with the first frame (gb.colour_overlap)
 
 
 def _open_lab(page, lab, notebook: str) -> None:
@@ -108,7 +109,7 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
     room_right = float(probe["max"]) - float(probe["value"])
     room_left = float(probe["value"]) - float(probe["min"])
     key = "ArrowRight" if room_right >= room_left else "ArrowLeft"
-    latency, pixel_ms, last = [], [], before
+    latency, pixel_ms, overlap, last = [], [], [], before
     for n in range(KEY_PRESSES):
         page.evaluate(gb.JS_ARM_PROBE)
         t_press = time.perf_counter()
@@ -117,12 +118,27 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
         deadline = t_press + FRAME_TIMEOUT_MS / 1000
         while True:
             shots = _view_shots(views)
-            if any(gb.frame_diff(a, b)["changed"] > 0 for a, b in zip(last, shots)):
+            moved = [i for i, (a, b) in enumerate(zip(last, shots))
+                     if gb.frame_diff(a, b)["changed"] > 0]
+            if moved:
                 pixel_ms.append((time.perf_counter() - t_press) * 1000)
                 break
-            assert time.perf_counter() < deadline, (
-                f"press {n + 1} of {key}: the 3D view did not change within {FRAME_TIMEOUT_MS} ms "
-                f"(slider {page.evaluate(gb.JS_PROBE_RESULT)})")
+            if time.perf_counter() > deadline or page.evaluate("() => window.__gt.errors.length"):
+                errors = page.evaluate("() => window.__gt.errors")
+                pytest.fail(
+                    f"press {n + 1} of {key}: " + ("the kernel reported an error" if errors else
+                    f"no 3D view changed within {FRAME_TIMEOUT_MS} ms") + "; "
+                    f"slider/frame probe {page.evaluate(gb.JS_PROBE_RESULT)}; "
+                    f"current frames {[gb.frame_stats(x) for x in shots]}; kernel errors:\n"
+                    + "\n".join(errors), pytrace=False)
+        for i in moved:  # every new frame: not blank, and a render of the same scene
+            st, ov = gb.frame_stats(shots[i]), gb.colour_overlap(before[i], shots[i])
+            overlap.append(ov)
+            assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
+                f"press {n + 1}: view {i} went blank/black/one colour: {st}")
+            assert ov >= MIN_OVERLAP, (
+                f"press {n + 1}: view {i} no longer looks like the scene (colour overlap with "
+                f"the first frame {ov:.3f} < {MIN_OVERLAP}): black or garbage frame? {st}")
         page.wait_for_function(gb.JS_PROBE_DONE, timeout=FRAME_TIMEOUT_MS, polling="raf")
         p = page.evaluate(gb.JS_PROBE_RESULT)
         assert p["before"] != p["after"], f"{key} did not move the slider: {p}"
@@ -130,7 +146,7 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
         last = shots
     page.wait_for_function(gb.JS_VIEWS_READY, timeout=FRAME_TIMEOUT_MS, polling=100)
     page.wait_for_function(gb.JS_KERNEL_IDLE, timeout=FRAME_TIMEOUT_MS, polling=100)
-    result.update(latency_ms=latency, pixel_ms=pixel_ms)
+    result.update(latency_ms=latency, pixel_ms=pixel_ms, overlap=min(overlap))
 
     after = _view_shots(views)
     gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)
@@ -143,6 +159,8 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
         st = gb.frame_stats(after[i])
         assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
             f"view {i} after the slider moved is blank/black/one colour: {st}")
+        assert gb.colour_overlap(before[i], after[i]) >= MIN_OVERLAP, (
+            f"view {i} after the slider moved no longer looks like the scene: {st}")
 
     _assert_no_problems(page, "after moving the slider")
     log = page.gt_log
