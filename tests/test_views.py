@@ -379,7 +379,8 @@ def test_aircraft_orientation_nose_z_up_y_wings_x():
 
 def test_other_models_shapes():
     t = models.axes_triad(2.0)
-    assert t.bounds[1] > 2.0 and t.bounds[3] > 2.0 and t.bounds[5] > 2.0
+    np.testing.assert_allclose(np.reshape(t.bounds, (3, 2))[:, 1], 2.0, atol=1e-6)
+    assert list(t.field_data["label_text"]) == ["x", "y", "z"]
     mp = models.moon_and_planet()
     assert mp["planet"].bounds[1] == pytest.approx(1.0, abs=0.01)
     assert mp["moon"].bounds[1] < 0.3
@@ -434,3 +435,17 @@ def test_encode_png_round_trip():
                                       np.asarray(__import__("PIL.Image").Image.open(io.BytesIO(encode_png(a)))), a)
     with pytest.raises(ValueError, match="uint8"):
         encode_png(np.zeros((2, 2, 3)))
+
+
+def test_triad_labels_follow_the_matrix(plane_scene):
+    plane_scene.add_mesh(models.axes_triad(1.0), name="frame")
+    labels = plane_scene._labels["frame"]
+    assert [a.GetInput() for a, _ in labels] == ["x", "y", "z"]
+    M = views.controllers.rot_z(np.pi / 2)
+    M[:3, 3] = (5, 0, 0)
+    plane_scene.set_matrix("frame", M)
+    np.testing.assert_allclose(labels[0][0].GetPosition(), (5, 1.1, 0), atol=1e-9)  # x label
+    plane_scene.set_visible("frame", False)
+    assert not labels[0][0].GetVisibility()
+    plane_scene.remove("frame")
+    assert "frame" not in plane_scene._labels

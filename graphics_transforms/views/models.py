@@ -18,7 +18,7 @@ import pyvista as pv
 
 __all__ = [
     "COLORS", "aircraft", "axes_triad", "moon_and_planet", "gimbal_rings",
-    "arrow", "camera_frustum", "colored",
+    "arrow", "camera_frustum", "colored", "with_labels",
 ]
 
 COLORS = {
@@ -138,11 +138,26 @@ def arrow(start=(0, 0, 0), direction=(1, 0, 0), color="arrow", scale: float | No
     return colored(a, color)
 
 
+def with_labels(mesh: pv.PolyData, texts, positions, colors=None) -> pv.PolyData:
+    """Attach text labels (object-space positions) to ``mesh`` as field data.
+
+    :meth:`Scene.add_mesh` shows them as camera-facing text that follows the
+    actor's matrix, readable from every orbit angle.
+    """
+    texts = [str(t) for t in texts]
+    pos = np.asarray(positions, dtype=float).reshape(len(texts), 3)
+    cols = np.array([_rgb(c) for c in (colors or ["#222222"] * len(texts))], dtype=np.uint8)
+    mesh.field_data["label_text"] = np.array(texts)
+    mesh.field_data["label_pos"] = pos
+    mesh.field_data["label_rgb"] = cols
+    return mesh
+
+
 def axes_triad(scale: float = 1.0, labels: bool = True) -> pv.PolyData:
     """x (red), y (green), z (blue) arrows of length ``scale`` from the origin.
 
-    With ``labels`` a small 3D letter sits beyond each tip (part of the mesh,
-    so it moves with the triad's matrix).
+    With ``labels`` the letters x, y, z sit just beyond the tips (camera-facing
+    text that moves with the triad's matrix, see :func:`with_labels`).
     """
     scale = float(scale)
     if not np.isfinite(scale) or scale <= 0:
@@ -153,12 +168,10 @@ def axes_triad(scale: float = 1.0, labels: bool = True) -> pv.PolyData:
         d[i] = 1.0
         parts.append(arrow((0, 0, 0), d, key, scale=scale, shaft_radius=0.025,
                            tip_radius=0.07, tip_length=0.18))
-        if labels:
-            t = pv.Text3D(key, depth=0.02).scale(0.22 * scale, inplace=False)
-            c = np.array(t.center)
-            t = t.translate(d * scale * 1.12 - c, inplace=False)
-            parts.append(colored(t, key))
-    return _merge(parts)
+    mesh = _merge(parts)
+    if labels:
+        with_labels(mesh, "xyz", np.eye(3) * scale * 1.1, ["x", "y", "z"])
+    return mesh
 
 
 def moon_and_planet(planet_radius: float = 1.0, moon_radius: float = 0.27) -> dict[str, pv.PolyData]:

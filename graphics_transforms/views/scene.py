@@ -91,6 +91,7 @@ class Scene:
         self.actors: dict[str, object] = {}
         self.matrices: dict[str, np.ndarray] = {}
         self.meshes: dict[str, object] = {}
+        self._labels: dict[str, list] = {}
         self.thread = threading.get_ident()  # the thread that owns the GL context
         self.home = dict(azimuth=float(azimuth), elevation=float(elevation),
                          distance=None if distance is None else float(distance),
@@ -119,11 +120,45 @@ class Scene:
             opts.update(line_width=2, smooth_shading=False)  # a wireframe model
         opts.update(kwargs)
         with self._lock:
+            if name in self.actors:
+                self._remove_labels(name)
             actor = self.plotter.add_mesh(mesh, name=name, **opts)
             self.actors[name] = actor
             self.meshes[name] = mesh
+            self._add_labels(name, mesh)
             self.set_matrix(name, np.eye(4) if matrix is None else matrix)
         return actor
+
+    def _add_labels(self, name, mesh) -> None:
+        fd = mesh.field_data
+        if "label_text" not in fd:
+            return
+        import vtk
+
+        texts = [str(t) for t in fd["label_text"]]
+        pos = np.asarray(fd["label_pos"], dtype=float).reshape(-1, 3)
+        rgb = np.asarray(fd["label_rgb"], dtype=float).reshape(-1, 3) / 255.0
+        made = []
+        for text, p, c in zip(texts, pos, rgb):
+            a = vtk.vtkBillboardTextActor3D()
+            a.SetInput(text)
+            tp = a.GetTextProperty()
+            tp.SetFontSize(max(12, int(round(self.size[1] / 17))))
+            tp.SetColor(*c)
+            tp.BoldOn()
+            tp.SetJustificationToCentered()
+            tp.SetVerticalJustificationToCentered()
+            self.plotter.renderer.AddActor(a)
+            made.append((a, p))
+        self._labels[name] = made
+
+    def _place_labels(self, name, M) -> None:
+        for a, p in self._labels.get(name, ()):
+            a.SetPosition(*(M[:3, :3] @ p + M[:3, 3]))
+
+    def _remove_labels(self, name) -> None:
+        for a, _ in self._labels.pop(name, ()):
+            self.plotter.renderer.RemoveActor(a)
 
     def add_meshes(self, meshes: dict, prefix: str = "", **kwargs) -> dict:
         """Add every ``{name: mesh}`` of a dict (e.g. ``models.gimbal_rings()``)."""
@@ -146,6 +181,7 @@ class Scene:
         with self._lock:
             actor.user_matrix = a
             self.matrices[name] = a
+            self._place_labels(name, a)
 
     def matrix(self, name: str) -> np.ndarray:
         """The matrix actor ``name`` currently has (read back from VTK)."""
@@ -153,11 +189,14 @@ class Scene:
 
     def set_visible(self, name: str, visible: bool = True) -> None:
         self._actor(name).SetVisibility(bool(visible))
+        for a, _ in self._labels.get(name, ()):
+            a.SetVisibility(bool(visible))
 
     def remove(self, name: str) -> None:
         actor = self._actor(name)
         with self._lock:
             self.plotter.remove_actor(actor)
+            self._remove_labels(name)
             del self.actors[name]
             self.meshes.pop(name, None)
             self.matrices.pop(name, None)
@@ -169,7 +208,11 @@ class Scene:
             if not self.actors[name].GetVisibility() or mesh.n_points == 0:
                 continue
             M = self.matrices.get(name, np.eye(4))
-            chunks.append(np.asarray(mesh.points, dtype=float) @ M[:3, :3].T + M[:3, 3])
+            pts = np.asarray(mesh.points, dtype=float)
+            if "label_pos" in mesh.field_data:  # leave room for the labels
+                lp = np.asarray(mesh.field_data["label_pos"], dtype=float).reshape(-1, 3)
+                pts = np.vstack([pts, lp * 1.08])
+            chunks.append(pts @ M[:3, :3].T + M[:3, 3])
         return np.vstack(chunks) if chunks else np.zeros((1, 3))
 
     def _fit_distance(self) -> float:
