@@ -72,7 +72,8 @@ def equation_html(*parts, digits: int = 3) -> str:
     cells = []
     for p in parts:
         if isinstance(p, str):
-            cells.append(f'<span style="padding:0 4px;font-family:serif;font-size:15px">'
+            cells.append(f'<span style="padding:0 4px;font-family:serif;font-size:15px;'
+                         f'white-space:nowrap">'
                          f'{_html.escape(p)}</span>')
         else:
             cells.append(matrix_html(p, digits))
@@ -98,7 +99,7 @@ class ConventionsDemo:
         The translation.
     """
 
-    MODES = ("column vectors (EQ 6)", "row vectors (EQ 7)", "side by side")
+    MODES = ("column (EQ 6)", "row (EQ 7)", "both")
 
     def __init__(self, point=(1.0, 0.0, 0.0), angle=np.pi / 2, offset=(2.0, 0.0, 0.0)):
         self.point = np.asarray(point, dtype=float)
@@ -128,13 +129,13 @@ class ConventionsDemo:
 
     def column_html(self) -> str:
         P = _t.to_homogeneous(self.point)
-        return equation_html("P′ =", _t.to_homogeneous(self.column_result), "= T ·", self.T,
-                             "R ·", self.R, "P", P)
+        return equation_html("P′ =", _t.to_homogeneous(self.column_result), "= T", self.T,
+                             "R", self.R, "P", P, digits=2)
 
     def row_html(self) -> str:
         P = _t.to_homogeneous(self.point)[None, :]
         Pr = _t.to_homogeneous(self.row_result)[None, :]
-        return equation_html("P′ᵀ =", Pr, "= Pᵀ", P, "· Rᵀ", self.R.T, "· Tᵀ", self.T.T)
+        return equation_html("P′ᵀ =", Pr, "= Pᵀ", P, "Rᵀ", self.R.T, "Tᵀ", self.T.T, digits=2)
 
     def html(self) -> str:
         col = ("<div><b>column vectors</b> (EQ 6): P′ = T R P, the rightmost matrix acts first"
@@ -397,20 +398,29 @@ class PlacementController:
     def matrices(self) -> dict:
         return {"plane": self.route_a.matrix, "ghost": self.route_b}
 
-    def arrows(self, length: float = 2.5) -> dict:
-        """Start and vector of the arrows to draw: d, its y-z projection, its x-z form."""
-        a = self.route_a
+    def arrows(self, length: float = 2.0) -> dict:
+        """Start and vector of the FIGURE 11–12 arrows, drawn from the world origin.
+
+        ``"direction"``: d; ``"yz"``: its projection onto the y-z plane
+        (FIGURE 11); ``"xz"``: d after the x rotation, in the x-z plane (FIGURE 12).
+        """
+        a, o = self.route_a, np.zeros(3)
         return {
-            "direction": (self.position, length * self.direction),
-            "yz": (self.position, length * a.yz_projection),
-            "xz": (self.position, length * a.xz_projection),
+            "direction": (o, length * self.direction),
+            "yz": (o, length * a.yz_projection),
+            "xz": (o, length * a.xz_projection),
         }
 
-    def angles_text(self) -> str:
+    def angles_lines(self) -> list:
         a = self.route_a
         deg = [np.degrees(v) for v in (a.x_angle, a.y_angle, a.roll)]
-        return (f"x angle (FIGURE 11) {deg[0]:7.2f}°, y angle (FIGURE 12) {deg[1]:7.2f}°, "
-                f"roll about the nose {deg[2]:7.2f}°; max |M_a - M_b| = {self.difference:.1e}")
+        return [f"x angle (FIGURE 11): {deg[0]:.2f}°",
+                f"y angle (FIGURE 12): {deg[1]:.2f}°",
+                f"roll about the nose: {deg[2]:.2f}°",
+                f"max |M_a - M_b| = {self.difference:.1e}"]
+
+    def angles_text(self) -> str:
+        return "; ".join(self.angles_lines())
 
 
 def plot_projections(direction, ax=None):
@@ -440,12 +450,16 @@ def plot_projections(direction, ax=None):
         (ax[1], (a.xz_projection[2], a.xz_projection[0]), "z", "x", beta,
          f"FIGURE 12: after Rx(ψ), in the x-z plane\nβ = {np.degrees(beta):.1f}°  (y angle = β)"),
     ]
-    for axis, (h, v), hl, vl, ang, title in panels:
+    labels = [f"(0, {d[1]:.2f}, {d[2]:.2f})",
+              f"({a.xz_projection[0]:.2f}, 0, {a.xz_projection[2]:.2f})"]
+    for (axis, (h, v), hl, vl, ang, title), label in zip(panels, labels):
         axis.axhline(0, color="0.6", lw=0.8)
         axis.axvline(0, color="0.6", lw=0.8)
         axis.add_patch(plt.Circle((0, 0), 1, fill=False, color="0.85", lw=0.8))
         axis.annotate("", xy=(h, v), xytext=(0, 0),
                       arrowprops=dict(arrowstyle="-|>", color="#ff7f0e", lw=2))
+        axis.annotate(label, xy=(h, v), xytext=(6, 6), textcoords="offset points",
+                      color="#ff7f0e", fontsize=9)
         t = np.linspace(0, ang, 30)
         axis.plot(0.35 * np.cos(t), 0.35 * np.sin(t), color="#1f77b4")
         axis.set_xlim(-1.15, 1.15)
@@ -629,6 +643,29 @@ def arrow_matrix(start, vector, min_length: float = 1e-6) -> np.ndarray:
     return _t.compose(_pl.frame_from_direction(d, up, start), _t.scale(1.0, 1.0, n))
 
 
+_DESC_WIDTH, _SLIDER_WIDTH, _COLUMN_WIDTH = "100px", "340px", "350px"
+
+
+def _angle(description, value, lo=-180.0, hi=180.0, step=5.0):
+    """A degrees slider (radians to the controller) in this notebook's widths."""
+    import ipywidgets as W
+
+    from .widgets import angle_slider
+
+    return angle_slider(description, value, lo, hi, step=step,
+                        style={"description_width": _DESC_WIDTH},
+                        layout=W.Layout(width=_SLIDER_WIDTH))
+
+
+def _slider(description, value, lo, hi, step):
+    import ipywidgets as W
+
+    return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
+                         readout_format=".2f", continuous_update=True,
+                         style={"description_width": _DESC_WIDTH},
+                         layout=W.Layout(width=_SLIDER_WIDTH))
+
+
 class _Demo:
     """Common plumbing: the panel displays the demo; ``sweep`` support for tests."""
 
@@ -638,7 +675,8 @@ class _Demo:
 
         self.controls = controls
         self.update = connect(controls, callback, self.view)
-        self.panel = layout(self.view, [*controls.values(), *extra_widgets], side=side)
+        self.panel = layout(self.view, [*controls.values(), *extra_widgets], side=side,
+                            width=_COLUMN_WIDTH)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.panel._repr_mimebundle_(**kwargs)
@@ -659,13 +697,11 @@ class ConventionsView(_Demo):
     def __init__(self):
         import ipywidgets as W
 
-        from .widgets import angle_slider
-
         self.controller = ConventionsDemo()
         self.html = W.HTML(self.controller.html())
         mode = W.ToggleButtons(options=ConventionsDemo.MODES, value=ConventionsDemo.MODES[2],
-                               style={"button_width": "150px"})
-        angle = angle_slider("angle z", 90, -180, 180, step=5)
+                               style={"button_width": "110px"})
+        angle = _angle("angle about z", 90)
         self.controls = {"mode": mode, "angle": angle}
 
         def update(change=None):
@@ -700,17 +736,16 @@ class OrderView(_Demo):
         import ipywidgets as W
 
         from .live import LiveView
-        from .widgets import MatrixDisplay, angle_slider, main_slider
+        from .widgets import MatrixDisplay, main_slider
 
         self.controller = OrderController(distance, np.radians(angle_deg))
-        self.scene, models = _base_scene(azimuth=0.0, elevation=60.0, distance=11.0)
+        self.scene, models = _base_scene(azimuth=0.0, elevation=60.0, distance=13.0)
         plane = models.aircraft(1.6)
         self.scene.add_mesh(plane, name="ghost", opacity=0.3)
         self.scene.add_mesh(plane, name="plane")
         self.view = LiveView(self.scene)
-        angle = main_slider(angle_slider("rotate y", angle_deg, -180, 180, step=5))
-        dist = W.FloatSlider(value=distance, min=0.0, max=4.0, step=0.25, description="translate x",
-                             style={"description_width": "70px"}, layout=W.Layout(width="300px"))
+        angle = main_slider(_angle("rotate about y", angle_deg))
+        dist = _slider("translate x", distance, 0.0, 4.0, 0.25)
         order = W.ToggleButtons(options=OrderController.ORDERS, value="T·R",
                                 tooltips=["rotate first, then translate",
                                           "translate first, then rotate"],
@@ -742,7 +777,7 @@ class BasicTransformView(_Demo):
         import ipywidgets as W
 
         from .live import LiveView
-        from .widgets import MatrixDisplay, angle_slider
+        from .widgets import MatrixDisplay
 
         self.controller = BasicTransformController(kind)
         self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0, distance=13.0)
@@ -750,18 +785,15 @@ class BasicTransformView(_Demo):
         self.scene.add_mesh(plane, name="ghost", opacity=0.2)
         self.scene.add_mesh(plane, name="plane")
         self.view = LiveView(self.scene)
-        style = {"description_width": "70px"}
-
-        def lay():  # one Layout per widget: hiding one slider must not hide the others
-            return W.Layout(width="300px")
-
         controls = {"kind": W.Dropdown(options=list(BasicTransformController.KINDS), value=kind,
-                                       description="transform", style=style, layout=lay())}
+                                       description="transform",
+                                       style={"description_width": _DESC_WIDTH},
+                                       layout=W.Layout(width=_SLIDER_WIDTH))}
         for k, (lo, hi, st, v) in self.RANGES.items():
-            label = "S (w = 1/S)" if k == "s" else k
-            controls[k] = W.FloatSlider(value=v, min=lo, max=hi, step=st, description=label,
-                                        style=style, layout=lay(), readout_format=".2f")
-        controls["angle"] = angle_slider("angle", 0, -180, 180, step=5)
+            label = "S, w = 1/S" if k == "s" else k
+            # (each slider gets its own Layout: hiding one must not hide the others)
+            controls[k] = _slider(label, v, lo, hi, st)
+        controls["angle"] = _angle("angle", 0)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.extra = W.HTML()
 
@@ -788,7 +820,7 @@ class PivotView(_Demo):
         import ipywidgets as W
 
         from .live import LiveView
-        from .widgets import MatrixDisplay, angle_slider
+        from .widgets import MatrixDisplay
 
         self.controller = PivotController(pivot_x, np.radians(angle_deg))
         self.scene, models = _base_scene(azimuth=0.0, elevation=65.0, distance=12.0)
@@ -801,9 +833,8 @@ class PivotView(_Demo):
                                          height=2.0), "nose")
         self.scene.add_mesh(pin, name="pivot")
         self.view = LiveView(self.scene)
-        px = W.FloatSlider(value=pivot_x, min=-3, max=3, step=0.1, description="pivot x",
-                           style={"description_width": "70px"}, layout=W.Layout(width="300px"))
-        angle = angle_slider("rotate y", angle_deg, -180, 180, step=5)
+        px = _slider("pivot x", pivot_x, -3.0, 3.0, 0.1)
+        angle = _angle("rotate about y", angle_deg)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.factors = W.HTML()
 
@@ -835,45 +866,44 @@ def _stack_below(panel, *widgets):
 class PlacementView(_Demo):
     """FIGURE 10–13: sliders for the desired direction; both routes drawn on top of each other.
 
-    Aircraft: placed by route (a), the FIGURE 11–12 projections plus the roll.
-    Axes triad at the aircraft: route (b)'s columns X (red), Y (green), Z
-    (blue) of EQ 16, the desired unit coordinate system of FIGURE 13; when the
-    routes agree, Z runs along the nose and Y up the tail fin.
-    Orange arrow: the desired nose direction d; purple: its projection onto
-    the y-z plane (FIGURE 11); cyan: d after the x rotation, in the x-z plane
-    (FIGURE 12). The translucent squares are the y-z and x-z planes through
-    the aircraft's position.
+    At the world origin, our FIGURE 11–12: the orange arrow is the desired
+    nose direction d, the purple one its projection onto the y-z plane
+    (FIGURE 11, purple square), the cyan one d after the x rotation, lying in
+    the x-z plane (FIGURE 12, cyan square). At the position: the aircraft
+    placed by route (a) (the projections plus the roll), and an axes triad
+    that is route (b)'s columns X (red), Y (green), Z (blue) of EQ 16, the
+    desired unit coordinate system of FIGURE 13; when the routes agree, Z runs
+    out of the nose and Y up the tail fin.
     """
 
-    def __init__(self, heading_deg=40.0, pitch_deg=25.0, roll_deg=0.0, x=1.0):
+    def __init__(self, heading_deg=40.0, pitch_deg=25.0, roll_deg=0.0, x=2.5):
         import ipywidgets as W
         import pyvista as pv
 
         from .live import LiveView
-        from .widgets import MatrixDisplay, angle_slider
+        from .widgets import MatrixDisplay
 
         self.controller = PlacementController(np.radians(heading_deg), np.radians(pitch_deg),
-                                              np.radians(roll_deg), (x, 0.5, 0.0))
-        self.scene, models = _base_scene(azimuth=-50.0, elevation=20.0, distance=10.0)
+                                              np.radians(roll_deg), (x, 0.0, 0.0))
+        self.scene, models = _base_scene(azimuth=120.0, elevation=25.0, distance=10.5,
+                                         focal_point=(1.2, 0.3, 0.0))
         s = self.scene
-        s.add_mesh(models.colored(pv.Plane(direction=(1, 0, 0), i_size=4, j_size=4), (150, 90, 200)),
-                   name="yz_plane", opacity=0.1)
-        s.add_mesh(models.colored(pv.Plane(direction=(0, 1, 0), i_size=4, j_size=4), (40, 170, 190)),
-                   name="xz_plane", opacity=0.1)
-        plane = models.aircraft(1.6)
-        s.add_mesh(plane, name="plane")
-        s.add_mesh(models.axes_triad(1.4), name="ghost")  # route (b): its X, Y, Z (FIGURE 13)
-        unit = models.arrow((0, 0, 0), (0, 0, 1), shaft_radius=0.02, tip_radius=0.06,
+        s.add_mesh(models.colored(pv.Plane(direction=(1, 0, 0), i_size=4.4, j_size=4.4),
+                                  (150, 90, 200)), name="yz_plane", opacity=0.12)
+        s.add_mesh(models.colored(pv.Plane(direction=(0, 1, 0), i_size=4.4, j_size=4.4),
+                                  (40, 170, 190)), name="xz_plane", opacity=0.12)
+        s.add_mesh(models.aircraft(2.0), name="plane")
+        s.add_mesh(models.axes_triad(1.6, labels=False), name="ghost")  # route (b): X, Y, Z
+        unit = models.arrow((0, 0, 0), (0, 0, 1), shaft_radius=0.025, tip_radius=0.07,
                             tip_length=0.12)
-        for name, colour in (("direction", (230, 120, 20)), ("yz", (150, 90, 200)),
+        for name, colour in (("direction", (255, 127, 14)), ("yz", (150, 90, 200)),
                              ("xz", (40, 170, 190))):
             s.add_mesh(models.colored(unit, colour), name=name)
         self.view = LiveView(s)
-        heading = angle_slider("heading", heading_deg, -180, 180, step=5)
-        pitch = angle_slider("pitch", pitch_deg, -90, 90, step=5)
-        roll = angle_slider("roll", roll_deg, -180, 180, step=5)
-        px = W.FloatSlider(value=x, min=-2, max=2, step=0.1, description="position x",
-                           style={"description_width": "70px"}, layout=W.Layout(width="300px"))
+        heading = _angle("heading", heading_deg)
+        pitch = _angle("pitch", pitch_deg, -90, 90)
+        roll = _angle("roll", roll_deg)
+        px = _slider("position x", x, -1.0, 4.0, 0.1)
         self.matrix_a = MatrixDisplay(label="M (a)", digits=3)
         self.matrix_b = MatrixDisplay(label="M (b)", digits=3)
         self.text = W.HTML()
@@ -886,12 +916,12 @@ class PlacementView(_Demo):
             for name, (start, vec) in c.arrows().items():
                 s.set_matrix(name, arrow_matrix(start, vec))
                 s.set_visible(name, bool(np.linalg.norm(vec) > 1e-6))
-            s.set_matrix("yz_plane", _t.translate(c.position))
-            s.set_matrix("xz_plane", _t.translate(c.position))
             self.matrix_a.matrix = c.route_a.matrix
             self.matrix_b.matrix = c.route_b
-            note = f"<br>⚠ {_html.escape(c.note)}" if c.note else ""
-            self.text.value = f"<small>{_html.escape(c.angles_text())}{note}</small>"
+            lines = [_html.escape(t) for t in c.angles_lines()]
+            if c.note:
+                lines.append(f"⚠ {_html.escape(c.note)}")
+            self.text.value = "<small>" + "<br>".join(lines) + "</small>"
 
         self._finish({"heading": heading, "pitch": pitch, "roll": roll, "x": px}, update,
                      [self.text])
@@ -917,6 +947,9 @@ class PoseView(_Demo):
         if target is not None:
             ball = models.colored(pv.Sphere(radius=0.15), "nose")
             self.scene.add_mesh(ball, name="target", matrix=_t.translate(target))
+            M = np.asarray(M, dtype=float)
+            line = pv.Line(M[:3, 3], np.asarray(target, dtype=float))
+            self.scene.add_mesh(line, name="sight", color="#ff7f0e", line_width=1)
         self.view = LiveView(self.scene)
         self.controls = {}
         self.panel = layout(self.view, [])
