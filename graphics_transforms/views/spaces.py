@@ -42,6 +42,7 @@ __all__ = [
     "control_columns",
     "mesh_arrays",
     "pipeline_diagram",
+    "Picture",
     "check_camera_frame",
     "check_pixel",
     "check_object_direction",
@@ -258,6 +259,7 @@ class CameraRender:
         cam.up = p["up"]  # VTK orthogonalises it, as camera_frame does
         cam.view_angle = float(np.degrees(p["fov"]))  # vertical angle, degrees
         cam.clipping_range = (p["near"], p["far"])
+        self.plotter.render()  # screenshot() alone may hand back the previous frame
         return self.plotter.screenshot(return_img=True)
 
     def close(self) -> None:
@@ -291,7 +293,7 @@ class WorldActors:
             merged = merged.merge(m, merge_points=False)
         scene.add_mesh(merged, name="camera")
         scene.add_mesh(models.colored(pv.Sphere(radius=0.15), (230, 120, 20)), name="coi")
-        scene.add_mesh(models.colored(pv.Sphere(radius=0.12), (220, 20, 60)), name="hit")
+        scene.add_mesh(models.colored(pv.Sphere(radius=0.15), (220, 20, 60)), name="hit")
         self.update()
 
     def _frustum(self) -> None:
@@ -373,7 +375,7 @@ class ImagePanel:
         n = 2 if render is not None else 1
         self.fig = _new_figure(n * w / dpi + 0.2 * n, h / dpi + 0.55, dpi)
         self.axes = self.fig.subplots(1, n, squeeze=False)[0]
-        self.fig.subplots_adjust(left=0.02, right=0.98, top=0.86, bottom=0.03, wspace=0.06)
+        self.fig.subplots_adjust(left=0.06, right=0.96, top=0.88, bottom=0.09, wspace=0.16)
         from matplotlib.collections import PolyCollection
 
         ax = self.axes[0]
@@ -391,6 +393,7 @@ class ImagePanel:
             ax.set_ylim(h, 0)  # y down: row 0 at the top
             ax.set_aspect("equal")
             ax.set_facecolor("white")
+            ax.grid(False)
             ax.set_xticks([0, w // 2, w])
             ax.set_yticks([0, h // 2, h])
             ax.tick_params(labelsize=7, length=2, pad=1)
@@ -435,6 +438,29 @@ class ImagePanel:
 
     def _repr_png_(self) -> bytes:
         return self.png()
+
+    def __repr__(self) -> str:
+        w, h = self.ctl.size
+        return f"[image space {w}x{h}: the package's projection beside pyvista's render]"
+
+    def silhouette_iou(self) -> float:
+        """Overlap (intersection over union) of the object's silhouette in both pictures.
+
+        The package's silhouette is its projected triangles filled at pixel
+        resolution; pyvista's is every pixel of :class:`CameraRender` that is not
+        background. 1.0 means the two pictures cover exactly the same pixels.
+        """
+        if self.render is None:
+            raise ValueError("expected an ImagePanel made with a CameraRender to compare with")
+        pr, f = self.ctl.projection, self.ctl.faces
+        depth = pr.depth[f]
+        keep = np.all(np.isfinite(depth) & (depth >= 0) & (depth <= 1), axis=1)
+        ours = _rasterise(pr.pixels[f[keep]], self.ctl.size)
+        img = self.render.image()[..., :3].astype(int)
+        bg = np.array(self.render.plotter.background_color.int_rgb)
+        theirs = np.abs(img - bg).sum(axis=-1) > 0  # not the background colour
+        union = np.logical_or(ours, theirs).sum()
+        return float(np.logical_and(ours, theirs).sum() / union) if union else 1.0
 
 
 # --------------------------------------------------------------------------- controls
@@ -500,6 +526,23 @@ def control_columns(controls: dict) -> list[list]:
             [controls[k] for k in ("fov", "near", "far", "px", "py")]]
 
 
+def _rasterise(triangles: np.ndarray, size) -> np.ndarray:
+    """Boolean ``(h, w)`` mask of the pixels whose centre ``(i + ½, j + ½)`` is in a triangle."""
+    w, h = size
+    mask = np.zeros((h, w), dtype=bool)
+    for tri in np.asarray(triangles, dtype=float):
+        lo = np.clip(np.floor(tri.min(axis=0) - 0.5), 0, [w - 1, h - 1]).astype(int)
+        hi = np.clip(np.ceil(tri.max(axis=0) + 0.5), 0, [w - 1, h - 1]).astype(int)
+        xs, ys = np.meshgrid(np.arange(lo[0], hi[0] + 1) + 0.5, np.arange(lo[1], hi[1] + 1) + 0.5)
+        e = []
+        for k in range(3):  # edge functions: the same sign for all three inside the triangle
+            (x0, y0), (x1, y1) = tri[k], tri[(k + 1) % 3]
+            e.append((x1 - x0) * (ys - y0) - (y1 - y0) * (xs - x0))
+        inside = (np.all([x >= 0 for x in e], axis=0) | np.all([x <= 0 for x in e], axis=0))
+        mask[lo[1]:hi[1] + 1, lo[0]:hi[0] + 1] |= inside
+    return mask
+
+
 # --------------------------------------------------------------------------- layout
 def _compose_png(pngs) -> bytes:
     from PIL import Image
@@ -553,7 +596,23 @@ SpacesPanel = spaces_layout  # the public name of the layout (a Panel subclass i
 
 
 # --------------------------------------------------------------------------- FIGURE 8
-def pipeline_diagram(trace: dict | None = None, digits: int = 2):
+class Picture:
+    """A matplotlib figure that a notebook displays as a PNG with a fixed text caption."""
+
+    def __init__(self, figure, caption: str):
+        self.figure, self.caption = figure, caption
+
+    def _repr_png_(self) -> bytes:
+        from .scene import encode_png
+
+        self.figure.canvas.draw()
+        return encode_png(np.asarray(self.figure.canvas.buffer_rgba())[..., :3].copy(), 6)
+
+    def __repr__(self) -> str:
+        return f"[{self.caption}]"
+
+
+def pipeline_diagram(trace: dict | None = None, digits: int = 2) -> Picture:
     """FIGURE 8 drawn: the spaces as boxes and the matrices between them.
 
     With a ``trace`` (from :meth:`SpacesController.trace`) each box also shows the
@@ -562,9 +621,10 @@ def pipeline_diagram(trace: dict | None = None, digits: int = 2):
 
     Returns
     -------
-    matplotlib.figure.Figure
+    Picture
+        Displays as a PNG; its ``figure`` is the matplotlib figure.
     """
-    fig = _new_figure(10.5, 2.9, 100)
+    fig = _new_figure(10.5, 3.0, 100)
     ax = fig.add_axes([0, 0, 1, 1])
     ax.set_xlim(0, 10.5)
     ax.set_ylim(0, 2.9)
@@ -596,10 +656,13 @@ def pipeline_diagram(trace: dict | None = None, digits: int = 2):
                         arrowprops=dict(arrowstyle="->", lw=1.2, color="#b00020", ls="--"))
             ax.text((x1 + x2) / 2, y0 - 0.35, blab, ha="center", va="top", fontsize=8,
                     color="#b00020")
-    ax.text(0.15, 0.25, "FIGURE 8 (blue): a vertex on its way to the screen.   "
-            "FIGURE 9 (red, dashed): a ray through a pixel carried back with the inverses "
-            "(no inverse of the divide: a pixel is a whole line of points).", fontsize=8)
-    return fig
+    ax.text(0.15, 0.42, "FIGURE 8 (blue): a vertex on its way to the screen.", fontsize=8.5,
+            color="#1f4e9a")
+    ax.text(0.15, 0.12, "FIGURE 9 (red, dashed): a ray through a pixel carried back with the "
+            "inverses (the divide has no inverse: a pixel is a whole line of points, a ray).",
+            fontsize=8.5, color="#b00020")
+    cap = "FIGURE 8: the display pipeline" + (" with one vertex traced" if trace else "")
+    return Picture(fig, cap)
 
 
 def _box(x, y, w, h):
