@@ -700,8 +700,8 @@ class ConventionsView(_Demo):
         self.controller = ConventionsDemo()
         self.html = W.HTML(self.controller.html())
         mode = W.ToggleButtons(options=ConventionsDemo.MODES, value=ConventionsDemo.MODES[2],
-                               style={"button_width": "110px"})
-        angle = _angle("angle about z", 90)
+                               style={"button_width": "120px"})
+        angle = _angle("angle z", 90)
         self.controls = {"mode": mode, "angle": angle}
 
         def update(change=None):
@@ -744,7 +744,7 @@ class OrderView(_Demo):
         self.scene.add_mesh(plane, name="ghost", opacity=0.3)
         self.scene.add_mesh(plane, name="plane")
         self.view = LiveView(self.scene)
-        angle = main_slider(_angle("rotate about y", angle_deg))
+        angle = main_slider(_angle("rotate y", angle_deg))
         dist = _slider("translate x", distance, 0.0, 4.0, 0.25)
         order = W.ToggleButtons(options=OrderController.ORDERS, value="T·R",
                                 tooltips=["rotate first, then translate",
@@ -780,7 +780,7 @@ class BasicTransformView(_Demo):
         from .widgets import MatrixDisplay
 
         self.controller = BasicTransformController(kind)
-        self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0, distance=13.0)
+        self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0, distance=10.0)
         plane = models.aircraft(1.6)
         self.scene.add_mesh(plane, name="ghost", opacity=0.2)
         self.scene.add_mesh(plane, name="plane")
@@ -823,7 +823,7 @@ class PivotView(_Demo):
         from .widgets import MatrixDisplay
 
         self.controller = PivotController(pivot_x, np.radians(angle_deg))
-        self.scene, models = _base_scene(azimuth=0.0, elevation=65.0, distance=12.0)
+        self.scene, models = _base_scene(azimuth=0.0, elevation=65.0, distance=9.5)
         import pyvista as pv
 
         plane = models.aircraft(1.6)
@@ -834,7 +834,7 @@ class PivotView(_Demo):
         self.scene.add_mesh(pin, name="pivot")
         self.view = LiveView(self.scene)
         px = _slider("pivot x", pivot_x, -3.0, 3.0, 0.1)
-        angle = _angle("rotate about y", angle_deg)
+        angle = _angle("rotate y", angle_deg)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.factors = W.HTML()
 
