@@ -449,3 +449,8 @@ def test_triad_labels_follow_the_matrix(plane_scene):
     assert not labels[0][0].GetVisibility()
     plane_scene.remove("frame")
     assert "frame" not in plane_scene._labels
+
+
+def test_rounded_has_no_negative_zero():
+    r = views.rounded(views.controllers.rot_z(np.pi))
+    assert "-0." not in str(r) and r[0, 0] == -1.0

@@ -66,6 +66,9 @@ How to write a notebook cell with a live view
   cell ran last); show numbers with :class:`MatrixDisplay` or a widget.
 - Cells that move a slider for the reader (``yaw.value = 30``) then print
   rounded numbers are fine: the update ran synchronously before the print.
+  Print matrices with ``views.rounded(M)`` (``np.round`` plus ``-0.0 -> 0.0``):
+  plain ``np.round`` prints ``-0.`` for some zeros, which nbval would flag
+  when the math changes in an immaterial way.
 - Don't display ``plotter.show()`` or raw pyvista objects: their output is not
   deterministic.
 - After executing, run ``python tools/clean_notebooks.py notebooks/NAME.ipynb``:
@@ -98,6 +101,7 @@ _LAZY = {
     "MatrixDisplay": "widgets",
     "StatusLine": "widgets",
     "matrix_html": "widgets",
+    "rounded": "widgets",
     "Controller": "controllers",
     "FixedAnglesController": "controllers",
     "AxisAngleController": "controllers",

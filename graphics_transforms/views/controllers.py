@@ -5,54 +5,32 @@ raises ``ValueError`` and leaves the state as it was), and exposes the
 resulting 4x4 :attr:`Controller.matrix`. Widgets only call :meth:`set`, so tests
 drive a controller directly or through its sliders and assert on ``.matrix``.
 
-Angles are radians here (sliders convert from degrees).
+Angles are radians here (sliders convert from degrees). The math is the
+core's (``fixed_angles_matrix``, ``rotate_axis``, ``translate``);
+``rot_x/rot_y/rot_z`` are the core's ``rotate_x/y/z`` (4x4).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+import graphics_transforms as _gt
+from graphics_transforms import rotate_x as rot_x, rotate_y as rot_y, rotate_z as rot_z
+
 __all__ = ["Controller", "FixedAnglesController", "AxisAngleController", "MatrixController",
            "rot_x", "rot_y", "rot_z", "axis_angle_matrix"]
 
 
-def rot_x(a: float) -> np.ndarray:
-    """4x4 rotation about x by ``a`` radians (active, right-handed; EQ 8 form)."""
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def rot_y(a: float) -> np.ndarray:
-    """4x4 rotation about y by ``a`` radians."""
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def rot_z(a: float) -> np.ndarray:
-    """4x4 rotation about z by ``a`` radians."""
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
 def axis_angle_matrix(axis, angle: float) -> np.ndarray:
-    """4x4 rotation by ``angle`` about ``axis`` (Rodrigues; the axis is normalised)."""
+    """4x4 rotation by ``angle`` about ``axis`` (the core's ``rotate_axis``).
+
+    A zero axis raises ``ValueError`` naming the problem (no NaN).
+    """
     a = np.asarray(axis, dtype=float)
-    n = np.linalg.norm(a)
-    if a.shape != (3,) or not np.isfinite(n) or n < 1e-12:
+    if a.shape != (3,) or not np.all(np.isfinite(a)) or np.linalg.norm(a) < 1e-12:
         raise ValueError(f"expected a non-zero rotation axis (x, y, z), got {axis!r}: "
                          "an axis of length 0 has no direction")
-    x, y, z = a / n
-    K = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
-    R = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * (K @ K)
-    M = np.eye(4)
-    M[:3, :3] = R
-    return M
-
-
-def _translate(t) -> np.ndarray:
-    M = np.eye(4)
-    M[:3, 3] = t
-    return M
+    return _gt.rotate_axis(a, angle)
 
 
 class Controller:
@@ -121,7 +99,9 @@ class FixedAnglesController(Controller):
     defaults = {"x": 0.0, "y": 0.0, "z": 0.0, "tx": 0.0, "ty": 0.0, "tz": 0.0}
 
     def compute(self, x, y, z, tx, ty, tz):
-        return _translate((tx, ty, tz)) @ rot_z(z) @ rot_y(y) @ rot_x(x)
+        M = _gt.translate(tx, ty, tz)
+        M[:3, :3] = _gt.fixed_angles_matrix(x, y, z)  # EQ 12-14: Rz(z) Ry(y) Rx(x)
+        return M
 
 
 class AxisAngleController(Controller):

@@ -15,7 +15,7 @@ from ._env import environment
 
 __all__ = [
     "AngleSlider", "angle_slider", "main_slider", "MatrixDisplay", "matrix_html",
-    "StatusLine", "Panel", "layout", "MAIN_SLIDER_CLASS", "VIEW_CLASS",
+    "StatusLine", "Panel", "layout", "rounded", "MAIN_SLIDER_CLASS", "VIEW_CLASS",
 ]
 
 #: CSS class of the live view's Image (DOM contract with the browser test).
@@ -54,6 +54,15 @@ def main_slider(slider):
     """Mark ``slider`` as the notebook's main slider (CSS class ``gt-main-slider``)."""
     slider.add_class(MAIN_SLIDER_CLASS)
     return slider
+
+
+def rounded(M, digits: int = 3) -> np.ndarray:
+    """``M`` rounded to ``digits``, with ``-0.0`` turned into ``0.0``.
+
+    For printed cell output that nbval compares: ``np.round`` keeps the sign
+    of zero, so ``-0.`` vs ``0.`` would differ between two correct methods.
+    """
+    return np.round(np.asarray(M, dtype=float), digits) + 0.0
 
 
 def _fmt(x: float, digits: int) -> str:
