@@ -454,3 +454,25 @@ def test_triad_labels_follow_the_matrix(plane_scene):
 def test_rounded_has_no_negative_zero():
     r = views.rounded(views.controllers.rot_z(np.pi))
     assert "-0." not in str(r) and r[0, 0] == -1.0
+
+
+def test_callback_that_moves_another_slider_gives_one_frame(plane_scene):
+    view = views.LiveView(plane_scene)
+    a = views.angle_slider("a", 0)
+    b = views.angle_slider("b", 0)
+    seen = []
+
+    def on_a(a):
+        b.value = np.degrees(a) / 2  # a linked control, changed inside a callback
+
+    def on_b(b):
+        seen.append(b)
+        plane_scene.set_matrix("plane", views.controllers.rot_y(b))
+
+    views.connect({"a": a}, on_a, view)
+    views.connect({"b": b}, on_b, view)
+    n = view.frames_pushed
+    a.value = 40
+    assert view.frames_pushed == n + 1
+    assert seen[-1] == pytest.approx(np.radians(20))
+    np.testing.assert_allclose(plane_scene.matrix("plane"), views.controllers.rot_y(np.radians(20)))

@@ -86,6 +86,7 @@ class LiveView:
         self._tasks: dict = {}
         self._scheduled = False
         self._dirty = False
+        self._flushing = False
         self.frames_pushed = 0
         self.last_update_s = 0.0
         self.status = StatusLine()
@@ -139,31 +140,46 @@ class LiveView:
                         "change made on the main thread")
 
     def flush(self) -> None:
-        """Run pending tasks and push one frame (render thread only)."""
+        """Run pending tasks and push one frame (render thread only).
+
+        Re-entrant: a task that changes another connected widget queues more
+        work, which this same flush runs before its single render.
+        """
         if not self.on_render_thread():
             raise RuntimeError("LiveView.flush() must run on the thread that created the scene")
-        with self._lock:
-            tasks = list(self._tasks.values())
-            self._tasks.clear()
-            dirty = self._dirty
-            self._dirty = False
-            self._scheduled = False
-        if not dirty:
+        if self._flushing:
             return
-        t0 = time.perf_counter()
-        for task in tasks:
-            try:
-                task()
-            except Exception as exc:
-                report_error(exc, self.status)
+        self._flushing = True
         try:
-            png = self.scene.render()
-        except Exception as exc:  # pragma: no cover - VTK failure
-            report_error(exc, self.status, "render")
-            return
-        self.image.value = png
-        self.frames_pushed += 1
-        self.last_update_s = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            ran = False
+            for _ in range(20):  # bounded: tasks that keep re-queueing cannot hang the kernel
+                with self._lock:
+                    tasks = list(self._tasks.values())
+                    self._tasks.clear()
+                    dirty = self._dirty
+                    self._dirty = False
+                    self._scheduled = False
+                if not dirty:
+                    break
+                ran = True
+                for task in tasks:
+                    try:
+                        task()
+                    except Exception as exc:
+                        report_error(exc, self.status)
+            if not ran:
+                return
+            try:
+                png = self.scene.render()
+            except Exception as exc:  # pragma: no cover - VTK failure
+                report_error(exc, self.status, "render")
+                return
+            self.image.value = png
+            self.frames_pushed += 1
+            self.last_update_s = time.perf_counter() - t0
+        finally:
+            self._flushing = False
 
     def refresh(self) -> None:
         """Push a new frame now (or soon, from another thread)."""
@@ -220,6 +236,14 @@ class LiveView:
         # orbit deltas accumulate (each one must run), so they get distinct keys
         LiveView._counter += 1
         return LiveView._counter
+
+    def close(self) -> None:
+        """Close the widgets and the scene's plotter."""
+        for ev in self.events:
+            ev.close()
+        self.image.close()
+        self.status.close()
+        self.scene.close()
 
     # -- display -----------------------------------------------------------
     def png_base64(self) -> str:
