@@ -9,9 +9,11 @@ inputs, alternating the two inside every repeat so that a busy machine slows bot
 alike, and keeps the best (minimum) time of each; rows faster than ~0.1 s get
 more repeats (up to 50, about 1 s of timing). It prints
 
-    operation | ours ms | reference ms | ratio | target | ok?
+    operation | ours ms | reference ms | ratio | target | ok? | cpu ratio
 
-where ratio = ours / reference and a row is ok when ratio <= target. A row whose
+where ratio = ours / reference (best wall-clock times) and a row is ok when
+ratio <= target; "cpu ratio" is the same with best CPU times of this process,
+which a loaded machine disturbs less. A row whose
 function does not exist yet is skipped with the reason printed. Outputs are
 checked against the reference before timing, so a fast wrong answer cannot pass.
 See benchmarks/README.md for the last measured table and how it was run.
@@ -38,14 +40,21 @@ import graphics_transforms as gt  # noqa: E402
 
 
 def best_of(fns, repeats):
-    """Best wall time in ms of each callable, interleaving them in every repeat."""
-    times = [[] for _ in fns]
+    """Best wall and best CPU time in ms of each callable, interleaved in every repeat.
+
+    CPU time (``time.process_time``, all threads of this process) is printed
+    beside the wall-clock ratio because on a shared, loaded machine it moves much
+    less; the pass/fail column uses the wall-clock ratio.
+    """
+    wall = [[] for _ in fns]
+    cpu = [[] for _ in fns]
     for _ in range(repeats):
         for i, fn in enumerate(fns):
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             fn()
-            times[i].append(time.perf_counter() - t0)
-    return [min(ts) * 1e3 for ts in times]
+            wall[i].append(time.perf_counter() - t0)
+            cpu[i].append(time.process_time() - c0)
+    return [min(ts) * 1e3 for ts in wall], [min(ts) * 1e3 for ts in cpu]
 
 
 def available(name):
@@ -157,26 +166,43 @@ ROWS = [
 
 
 def import_time_ms(repeats):
-    """``import graphics_transforms`` in a fresh interpreter, minus bare start-up."""
-    def run(code):
+    """``import graphics_transforms`` in fresh interpreters, best of ``repeats``.
+
+    Returns (wall time of ``python -c 'import graphics_transforms'`` minus that
+    of ``python -c pass``; the cumulative figure ``python -X importtime``
+    reports for the package; the same for numpy alone, which the package
+    import includes; modules outside numpy the import pulled in).
+    """
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+
+    def wall(code):
         ts = []
         for _ in range(repeats):
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT,
-                           env={**os.environ, "PYTHONPATH": str(ROOT)})
+            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env)
             ts.append(time.perf_counter() - t0)
         return min(ts) * 1e3
-    bare = run("pass")
-    ours = run("import graphics_transforms")
-    numpy_only = run("import numpy")
-    # views libraries must not be pulled in by the core
+
+    def importtime(module):
+        best = float("inf")
+        for _ in range(repeats):
+            err = subprocess.run([sys.executable, "-X", "importtime", "-c", f"import {module}"],
+                                 check=True, cwd=ROOT, env=env, capture_output=True,
+                                 text=True).stderr
+            for line in err.splitlines():
+                parts = line.split("|")
+                if len(parts) == 3 and parts[2].strip() == module:
+                    best = min(best, int(parts[1]) / 1e3)
+        return best
+
+    bare = wall("pass")
+    ours = wall("import graphics_transforms")
     heavy = subprocess.run(
         [sys.executable, "-c",
          "import sys, graphics_transforms; print(','.join(m for m in "
          "('pyvista', 'vtk', 'matplotlib', 'ipywidgets', 'scipy') if m in sys.modules))"],
-        check=True, cwd=ROOT, capture_output=True, text=True,
-        env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout.strip()
-    return ours - bare, numpy_only - bare, heavy
+        check=True, cwd=ROOT, capture_output=True, text=True, env=env).stdout.strip()
+    return ours - bare, importtime("graphics_transforms"), importtime("numpy"), heavy
 
 
 def main(argv=None):
@@ -193,7 +219,8 @@ def main(argv=None):
     print(f"N = {args.n:,}, best of {args.repeats} repeats (ours and reference interleaved)\n")
 
     rng = np.random.default_rng(0)
-    header = f"{'operation':<56} | {'ours ms':>8} | {'reference ms':>12} | {'ratio':>6} | {'target':>6} | ok?"
+    header = (f"{'operation':<56} | {'ours ms':>8} | {'reference ms':>12} | {'ratio':>6} | "
+              f"{'target':>7} | ok?  | cpu ratio")
     print(header)
     print("-" * len(header))
     all_ok = True
@@ -207,19 +234,21 @@ def main(argv=None):
         t0 = time.perf_counter()
         made[0](), made[1]()
         reps = max(args.repeats, min(50, int(1.0 / max(time.perf_counter() - t0, 1e-3))))
-        ours_ms, ref_ms = best_of(made, reps)
+        (ours_ms, ref_ms), (ours_cpu, ref_cpu) = best_of(made, reps)
         ratio = ours_ms / ref_ms
         ok = ratio <= target
         all_ok &= ok
         print(f"{name:<56} | {ours_ms:8.2f} | {ref_ms:12.2f} | {ratio:6.3f} | "
-              f"{'<= ' + str(target):>6} | {'ok' if ok else 'SLOW'}")
+              f"{'<= ' + str(target):>7} | {'ok' if ok else 'SLOW':<4} | {ours_cpu / ref_cpu:9.3f}")
 
-    imp, numpy_imp, heavy = import_time_ms(max(args.repeats, 5))
-    ok = imp <= 100 and not heavy
-    all_ok &= ok
-    print(f"{'import graphics_transforms (fresh process - bare python)':<56} | {imp:8.1f} | "
-          f"{'(numpy ' + format(numpy_imp, '.1f') + ')':>12} | {'':>6} | {'<= 100':>6} | "
-          f"{'ok' if ok else 'SLOW'}")
+    imp, imp_x, numpy_x, heavy = import_time_ms(max(args.repeats, 7))
+    for label, ms in (("import graphics_transforms (wall, minus bare python)", imp),
+                      ("import graphics_transforms (-X importtime cumulative)", imp_x)):
+        ok = ms <= 100 and not heavy
+        all_ok &= ok
+        print(f"{label:<56} | {ms:8.1f} | {'':>12} | {'':>6} | {'<= 100':>7} | "
+              f"{'ok' if ok else 'SLOW'}")
+    print(f"\nof which numpy alone (-X importtime): {numpy_x:.1f} ms")
     print(f"\nmodules outside numpy (views stack, scipy) loaded by the core import: {heavy or 'none'}")
     print("all targets met" if all_ok else "SOME TARGETS MISSED")
     return 0

@@ -434,8 +434,8 @@ def _large_vectors(x, name, check_finite=True):
     """``as_vectors`` with a one-pass finiteness test for big arrays.
 
     ``np.isfinite(a).all()`` costs as much as the rotation itself at 10^6
-    vectors; the BLAS dot product ``a•a`` reads the array once and is non-finite
-    whenever an entry is (or on overflow, when the full check decides).
+    vectors; the plain sum reads the array once, writes nothing, and is
+    non-finite whenever an entry is (or on overflow, when the full check decides).
     """
     try:
         a = np.asarray(x, dtype=float)
@@ -445,10 +445,9 @@ def _large_vectors(x, name, check_finite=True):
         return as_vectors(x, name)
     if not check_finite:
         return a
-    flat = a.reshape(-1)
     with np.errstate(over="ignore", invalid="ignore"):
-        sq = np.dot(flat, flat)
-    if not np.isfinite(sq):
+        total = np.add.reduce(a.reshape(-1))  # one SIMD pass, no temporaries
+    if not np.isfinite(total):
         return as_vectors(a, name)  # raises on NaN / inf; passes on mere overflow
     return a
 

@@ -503,7 +503,7 @@ def test_nlerp_through_zero_raises():
 
 def test_quat_rotate_large_input_still_checked():
     # Big arrays take a faster finiteness test; it must still catch NaN and inf,
-    # and must not reject huge but finite values (where v•v overflows).
+    # and must not reject huge but finite values (where their sum overflows).
     v = np.ones((5000, 3))
     q = quat_from_axis_angle([0, 0, 1], 0.5)
     for bad in (np.nan, np.inf, -np.inf):
@@ -511,7 +511,7 @@ def test_quat_rotate_large_input_still_checked():
         w[4321, 1] = bad
         with pytest.raises(ValueError, match=r"expected finite values in v"):
             quat_rotate(q, w)
-    huge = np.full((5000, 3), 1e200)
+    huge = np.full((5000, 3), 1e305)
     np.testing.assert_allclose(quat_rotate(q, huge), to_scipy(q).apply(huge), rtol=1e-12)
     with pytest.raises(ValueError, match=r"expected v of shape \(\.\.\., 3\), got \(5000, 4\)"):
         quat_rotate(q, np.ones((5000, 4)))
