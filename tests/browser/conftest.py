@@ -13,6 +13,7 @@ A missing Chromium or Playwright skips the tests with the reason printed, unless
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 from pathlib import Path
@@ -124,22 +125,34 @@ def lab_page(lab, chromium):
         lab.shutdown_kernels()
 
 
+def _median(xs):
+    xs = sorted(xs)
+    return xs[len(xs) // 2] if xs else float("nan")
+
+
 def pytest_terminal_summary(terminalreporter):
+    """Print what the browser test measured (latency is printed, never asserted)."""
     if not gb.RESULTS:
         return
     tr = terminalreporter
-    tr.section("browser test: JupyterLab in headless Chromium")
+    tr.section("browser test: JupyterLab in headless Chromium (latency target <= 250 ms)")
     for r in gb.RESULTS:
-        lat = r.get("latency_ms") or []
-        px = r.get("pixel_ms") or []
-        lat_s = (f"keypress->new frame loaded median {sorted(lat)[len(lat) // 2]:.0f} ms, "
-                 f"max {max(lat):.0f} ms (n={len(lat)})") if lat else "no latency measured"
-        px_s = (f"; ->changed screenshot median {sorted(px)[len(px) // 2]:.0f} ms, max "
-                f"{max(px):.0f} ms") if px else ""
+        lat, px = r.get("latency_ms") or [], r.get("pixel_ms") or []
+        line = f"{r['mode']:5s} {r['notebook']}: {r.get('status', '?')}"
+        if "run_s" in r:
+            line += f"; run-all {r['run_s']:.1f} s"
+        if lat:
+            line += (f"; keypress->new frame painted median {_median(lat):.0f} ms, max "
+                     f"{max(lat):.0f} ms (n={len(lat)}); ->changed screenshot median "
+                     f"{_median(px):.0f} ms, max {max(px):.0f} ms")
         if "overlap" in r:
-            px_s += f"; min colour overlap {r['overlap']:.2f}"
-        tr.write_line(f"{r['mode']:5s} {r['notebook']}: {r.get('status', '?')}; run-all "
-                      f"{r.get('run_s', float('nan')):.1f} s; {lat_s}{px_s} (target <= 250 ms)")
-        for key in ("blocked", "console_errors", "page_errors"):
-            if r.get(key):
-                tr.write_line(f"      {key}: {r[key][:5]}")
+            line += f"; {r['views']}, min colour overlap {r['overlap']:.2f}"
+        tr.write_line(line)
+        for key, items in (r.get("log") or {}).items():
+            if items:
+                tr.write_line(f"      {key} ({len(items)}): {items[:3]}")
+    try:
+        gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        (gb.SCREENSHOTS / "browser_results.json").write_text(json.dumps(gb.RESULTS, indent=1))
+    except OSError:
+        pass

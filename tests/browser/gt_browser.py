@@ -34,6 +34,8 @@ SCREENSHOTS = REPO / "tests" / "screenshots"
 VENV_PYTHON = REPO / ".venv" / "bin" / "python"
 
 VIEW_SELECTOR = ".gt-view3d"
+# the <img> of each view (the class sits on the img itself for an ipywidgets Image)
+VIEW_IMG_SELECTOR = "img.gt-view3d, .gt-view3d img"
 SLIDER_SELECTOR = ".gt-main-slider"
 HANDLE_SELECTOR = ".gt-main-slider .noUi-handle"
 
@@ -512,39 +514,44 @@ JS_PROBLEMS = """
 JS_WIDGETS = """
 () => {
   const node = window.__gt.panel.node;
-  const views = [...node.querySelectorAll('%(view)s')].map(e => e.tagName === 'IMG' ? e : e.querySelector('img'));
+  const views = [...document.querySelectorAll('%(img)s')];
   return {
     widgets: node.querySelectorAll('.jp-OutputArea-output .jupyter-widgets').length,
     sliders: node.querySelectorAll('%(slider)s').length,
     handles: node.querySelectorAll('%(handle)s').length,
+    viewElements: node.querySelectorAll('%(view)s').length,
     views: views.length,
-    viewsReady: views.filter(v => v && v.getAttribute('src') && v.complete && v.naturalWidth > 0).length,
+    viewsReady: views.filter(v => v.getAttribute('src') && v.complete && v.naturalWidth > 0).length,
   };
 }
-""" % {"view": VIEW_SELECTOR, "slider": SLIDER_SELECTOR, "handle": HANDLE_SELECTOR}
+""" % {"img": VIEW_IMG_SELECTOR, "view": VIEW_SELECTOR, "slider": SLIDER_SELECTOR,
+       "handle": HANDLE_SELECTOR}
 
 JS_VIEWS_READY = """
 () => {
-  const imgs = [...window.__gt.panel.node.querySelectorAll('%s')]
-    .map(e => e.tagName === 'IMG' ? e : e.querySelector('img')).filter(Boolean);
+  const imgs = [...document.querySelectorAll('%s')];
   return imgs.length > 0 && imgs.every(v => v.getAttribute('src') && v.complete && v.naturalWidth > 0);
 }
-""" % VIEW_SELECTOR
+""" % VIEW_IMG_SELECTOR
 
 # Arm a latency probe: time of the keydown on the handle, of the first src change of any
-# view, and of that new image's load (decoded, about to be painted).
+# view (index in document order, as Playwright's locator counts them), and of that new
+# image's load (decoded, about to be painted).
 JS_ARM_PROBE = """
 () => {
-  const node = window.__gt.panel.node;
-  const handle = node.querySelector('%(handle)s');
-  const imgs = [...node.querySelectorAll('%(view)s')]
-    .map(e => e.tagName === 'IMG' ? e : e.querySelector('img')).filter(Boolean);
-  const p = {key: null, src: null, load: null, view: null, value: handle.getAttribute('aria-valuenow')};
+  const handle = window.__gt.panel.node.querySelector('%(handle)s');
+  const imgs = [...document.querySelectorAll('%(img)s')];
+  const p = {key: null, src: null, load: null, paint: null, view: null, value: handle.getAttribute('aria-valuenow')};
   if (window.__gtProbe && window.__gtProbe.cleanup) window.__gtProbe.cleanup();
   const onKey = () => { if (p.key === null) p.key = performance.now(); };
   handle.addEventListener('keydown', onKey, true);
   const obs = imgs.map((img, i) => {
-    const onLoad = () => { if (p.src !== null && p.load === null) p.load = performance.now(); };
+    const onLoad = () => {
+      if (p.view !== i || p.load !== null) return;
+      p.load = performance.now();
+      // the frame after the load is the first one painted with the new image
+      requestAnimationFrame(() => requestAnimationFrame(() => { p.paint = performance.now(); }));
+    };
     img.addEventListener('load', onLoad);
     const mo = new MutationObserver(() => {
       if (p.key !== null && p.src === null) { p.src = performance.now(); p.view = i; }
@@ -556,15 +563,15 @@ JS_ARM_PROBE = """
   window.__gtProbe = p;
   return {value: p.value, min: handle.getAttribute('aria-valuemin'), max: handle.getAttribute('aria-valuemax')};
 }
-""" % {"handle": HANDLE_SELECTOR, "view": VIEW_SELECTOR}
+""" % {"handle": HANDLE_SELECTOR, "img": VIEW_IMG_SELECTOR}
 
-JS_PROBE_DONE = "() => window.__gtProbe && window.__gtProbe.load !== null"
+JS_PROBE_DONE = "() => (window.__gtProbe && window.__gtProbe.paint !== null) || window.__gt.errors.length > 0"
 
 JS_PROBE_RESULT = """
 () => {
   const p = window.__gtProbe;
   const h = window.__gt.panel.node.querySelector('%s');
-  return {key: p.key, src: p.src, load: p.load, view: p.view, before: p.value,
+  return {key: p.key, src: p.src, load: p.load, paint: p.paint, view: p.view, before: p.value,
           after: h.getAttribute('aria-valuenow')};
 }
 """ % HANDLE_SELECTOR

@@ -18,8 +18,14 @@ from __future__ import annotations
 
 import os
 import time
+from urllib.parse import urlsplit
 
 import pytest
+
+try:
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+except ImportError:  # the fixtures skip (or fail under GT_REQUIRE_BROWSER=1) with the reason
+    PlaywrightTimeout = TimeoutError
 
 import gt_browser as gb
 
@@ -72,7 +78,7 @@ def _assert_no_problems(page, when: str) -> dict:
 def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
     page, mode = lab_page, lab.mode
     stem = notebook.removesuffix(".ipynb")
-    result = {"mode": mode, "notebook": notebook, "status": "failed"}
+    result = {"mode": mode, "notebook": notebook, "status": "failed", "log": page.gt_log}
     gb.RESULTS.append(result)
 
     _open_lab(page, lab, notebook)
@@ -94,10 +100,8 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
     assert seen["views"] >= 1 and seen["viewsReady"] == seen["views"], f"3D view missing: {seen}"
     assert seen["handles"] >= 1, f"no {gb.HANDLE_SELECTOR} found: {seen}"
 
-    views = page.locator(f"img{gb.VIEW_SELECTOR}, {gb.VIEW_SELECTOR} img")
+    views = page.locator(gb.VIEW_IMG_SELECTOR)
     handle = page.locator(gb.HANDLE_SELECTOR).first
-    handle.scroll_into_view_if_needed()
-    views.first.scroll_into_view_if_needed()
     before = _view_shots(views)
     for i, shot in enumerate(before):
         st = gb.frame_stats(shot)
@@ -105,68 +109,76 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
             f"view {i} is blank/one colour before the slider moved: {st}")
 
     # Move the main slider with real key presses on its handle.
+    handle.scroll_into_view_if_needed()
     probe = page.evaluate(gb.JS_ARM_PROBE)
     room_right = float(probe["max"]) - float(probe["value"])
     room_left = float(probe["value"]) - float(probe["min"])
     key = "ArrowRight" if room_right >= room_left else "ArrowLeft"
-    latency, pixel_ms, overlap, last = [], [], [], before
+    latency, pixel_ms, overlap, last = [], [], [], list(before)
     for n in range(KEY_PRESSES):
         page.evaluate(gb.JS_ARM_PROBE)
         t_press = time.perf_counter()
         handle.press(key)
-        # wall clock: poll element screenshots until one differs from the previous frame
-        deadline = t_press + FRAME_TIMEOUT_MS / 1000
+        # the kernel pushes a new frame: some view's src changes and the image loads ...
+        try:
+            page.wait_for_function(gb.JS_PROBE_DONE, timeout=FRAME_TIMEOUT_MS, polling="raf")
+        except PlaywrightTimeout:
+            pass
+        p = page.evaluate(gb.JS_PROBE_RESULT)
+        errors = page.evaluate("() => window.__gt.errors")
+        if errors or p["paint"] is None:
+            pytest.fail(
+                f"press {n + 1} of {key}: " + ("the kernel reported an error" if errors else
+                f"no 3D view got a new frame within {FRAME_TIMEOUT_MS} ms") +
+                f"; slider/frame probe {p}; kernel errors:\n" + "\n".join(errors), pytrace=False)
+        assert p["before"] != p["after"], f"{key} did not move the slider: {p}"
+        latency.append(p["paint"] - p["key"])  # keydown -> first frame painted with the new image
+        # ... and its pixels change on screen (wall clock, screenshots polled)
+        i, deadline = p["view"], t_press + FRAME_TIMEOUT_MS / 1000
         while True:
-            shots = _view_shots(views)
-            moved = [i for i, (a, b) in enumerate(zip(last, shots))
-                     if gb.frame_diff(a, b)["changed"] > 0]
-            if moved:
+            shot = views.nth(i).screenshot(animations="disabled", timeout=10_000)
+            if gb.frame_diff(last[i], shot)["changed"] > 0:
                 pixel_ms.append((time.perf_counter() - t_press) * 1000)
                 break
-            if time.perf_counter() > deadline or page.evaluate("() => window.__gt.errors.length"):
-                errors = page.evaluate("() => window.__gt.errors")
-                pytest.fail(
-                    f"press {n + 1} of {key}: " + ("the kernel reported an error" if errors else
-                    f"no 3D view changed within {FRAME_TIMEOUT_MS} ms") + "; "
-                    f"slider/frame probe {page.evaluate(gb.JS_PROBE_RESULT)}; "
-                    f"current frames {[gb.frame_stats(x) for x in shots]}; kernel errors:\n"
-                    + "\n".join(errors), pytrace=False)
-        for i in moved:  # every new frame: not blank, and a render of the same scene
-            st, ov = gb.frame_stats(shots[i]), gb.colour_overlap(before[i], shots[i])
-            overlap.append(ov)
-            assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
-                f"press {n + 1}: view {i} went blank/black/one colour: {st}")
-            assert ov >= MIN_OVERLAP, (
-                f"press {n + 1}: view {i} no longer looks like the scene (colour overlap with "
-                f"the first frame {ov:.3f} < {MIN_OVERLAP}): black or garbage frame? {st}")
-        page.wait_for_function(gb.JS_PROBE_DONE, timeout=FRAME_TIMEOUT_MS, polling="raf")
-        p = page.evaluate(gb.JS_PROBE_RESULT)
-        assert p["before"] != p["after"], f"{key} did not move the slider: {p}"
-        latency.append(p["load"] - p["key"])
-        last = shots
+            assert time.perf_counter() < deadline, (
+                f"press {n + 1}: view {i} got a new frame but its pixels did not change "
+                f"within {FRAME_TIMEOUT_MS} ms: {gb.frame_stats(shot)}")
+        st, ov = gb.frame_stats(shot), gb.colour_overlap(before[i], shot)
+        overlap.append(ov)
+        assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
+            f"press {n + 1}: view {i} went blank/black/one colour: {st}")
+        assert ov >= MIN_OVERLAP, (
+            f"press {n + 1}: view {i} no longer looks like the scene (colour overlap with "
+            f"the first frame {ov:.3f} < {MIN_OVERLAP}): black or garbage frame? {st}")
+        last[i] = shot
     page.wait_for_function(gb.JS_VIEWS_READY, timeout=FRAME_TIMEOUT_MS, polling=100)
     page.wait_for_function(gb.JS_KERNEL_IDLE, timeout=FRAME_TIMEOUT_MS, polling=100)
     result.update(latency_ms=latency, pixel_ms=pixel_ms, overlap=min(overlap))
 
+    # Every view after the moves: those that changed must still show the scene.
     after = _view_shots(views)
-    gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(gb.SCREENSHOTS / f"{stem}-{mode}.png"))
     changed = [i for i, (a, b) in enumerate(zip(before, after))
                if gb.frame_diff(a, b)["changed"] > 0.001]
     assert changed, "moving the main slider did not change any 3D view"
-    (gb.SCREENSHOTS / f"{stem}-{mode}-view.png").write_bytes(after[changed[0]])
     for i in changed:
         st = gb.frame_stats(after[i])
         assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
             f"view {i} after the slider moved is blank/black/one colour: {st}")
         assert gb.colour_overlap(before[i], after[i]) >= MIN_OVERLAP, (
             f"view {i} after the slider moved no longer looks like the scene: {st}")
+    result["views"] = f"{len(changed)}/{len(after)} views changed"
+
+    # Screenshots: the page with the slider and the view it moved, and that view alone.
+    gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    views.nth(changed[0]).scroll_into_view_if_needed()
+    handle.scroll_into_view_if_needed()
+    page.screenshot(path=str(gb.SCREENSHOTS / f"{stem}-{mode}.png"))
+    (gb.SCREENSHOTS / f"{stem}-{mode}-view.png").write_bytes(after[changed[0]])
 
     _assert_no_problems(page, "after moving the slider")
-    log = page.gt_log
-    result.update({k: v for k, v in log.items() if v})
-    loopback = [u for u in log["blocked"] if "127.0.0.1" in u or "localhost" in u]
+    loopback = [u for u in page.gt_log["blocked"]
+                if urlsplit(u).hostname in ("127.0.0.1", "localhost", "::1", "0.0.0.0")]
     assert not loopback, f"the page needed a port other than Jupyter's: {loopback[:5]}"
     result["status"] = "ok"
-    print(f"{mode} {notebook}: run-all {result['run_s']:.1f} s; keypress->frame loaded "
+    print(f"{mode} {notebook}: run-all {result['run_s']:.1f} s; keypress->frame painted "
           f"{[round(x) for x in latency]} ms; ->changed pixels {[round(x) for x in pixel_ms]} ms")
