@@ -401,7 +401,8 @@ def quat_rotate(q, v, *, check_finite=True) -> np.ndarray:
     normalised (``q·v·q⁻¹`` does not depend on the norm).
 
     A single quaternion (shape ``(4,)``) is turned into a 3×3 matrix once and
-    applied to all vectors with one matrix product.
+    applied to all vectors with one matrix product, ``(R @ Vᵀ)ᵀ``; the result is
+    then a transposed (Fortran-ordered) view, which numpy treats like any array.
 
     Parameters
     ----------
@@ -411,9 +412,11 @@ def quat_rotate(q, v, *, check_finite=True) -> np.ndarray:
         Leading dimensions broadcast with those of ``q``.
     check_finite : bool, keyword-only
         If True (default), NaN or inf in ``v`` raises ``ValueError``. The test
-        reads ``v`` once more, which costs about a fifth of the rotation of 10^6
-        vectors; pass False (as ``scipy.linalg`` allows) when ``v`` is known to be
-        finite and speed matters. ``q`` is always checked.
+        reads ``v`` once more, which adds about half the time of rotating 10^6
+        vectors with one quaternion; pass False (as ``scipy.linalg`` allows) when
+        ``v`` is known to be finite and speed matters. Only that fast path uses
+        it: small inputs (< 4096 numbers), stacks of quaternions and ``q`` itself
+        are always checked.
 
     Returns
     -------
