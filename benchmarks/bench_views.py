@@ -12,7 +12,9 @@ exactly as a notebook wires it (``views.connect``), then the main slider's
   (``call_soon_threadsafe`` hop included).
 
 Reports median and p95 in ms (target at the default size: median <= 20 ms,
-p95 <= 50 ms) and the PNG size. Not a test: run by hand (``make bench``);
+p95 <= 50 ms), the PNG size and, for the main path, the median CPU time of the
+process per update (all threads; less sensitive than wall time to other jobs
+on a shared machine: compare the printed load average). Not a test: run by hand (``make bench``);
 results also go to ``benchmarks/results/bench_views.json`` (git-ignored).
 
     python benchmarks/bench_views.py [--n 100] [--sizes 400x300,480x360,800x600]
@@ -62,14 +64,15 @@ def bench_main(size, n):
     scene, view, yaw = build(size)
     for v in (10, 20, 30):  # warm-up
         yaw.value = v
-    ts = []
+    ts, cpu = [], []
     for v in values(n):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         yaw.value = v
         ts.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     png = len(view.image.value)
     scene.close()
-    return np.array(ts) * 1e3, png
+    return np.array(ts) * 1e3, png, np.array(cpu) * 1e3
 
 
 def bench_thread(size, n):
@@ -95,7 +98,7 @@ def bench_thread(size, n):
             th.join()
         png = len(view.image.value)
         scene.close()
-        return np.array(ts[3:]) * 1e3, png
+        return np.array(ts[3:]) * 1e3, png, None
 
     return asyncio.run(main())
 
@@ -107,18 +110,23 @@ def main(argv=None):
     args = ap.parse_args(argv)
     views.setup()
     rows = []
-    print(f"views update latency, {args.n} changes each ({platform.node()}, {os.cpu_count()} cpus)")
-    print(f"{'size':>9} {'path':>7} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} {'png KB':>7}")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"views update latency, {args.n} changes each ({platform.node()}, {os.cpu_count()} cpus, "
+          f"load average {load:.1f})")
+    print(f"{'size':>9} {'path':>7} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} {'png KB':>7} "
+          f"{'cpu ms':>7}")
     for s in args.sizes.split(","):
         size = tuple(int(v) for v in s.split("x"))
         for path, fn in (("main", bench_main), ("thread", bench_thread)):
-            ts, png = fn(size, args.n)
+            ts, png, cpu = fn(size, args.n)
             row = {"size": s, "path": path, "median_ms": float(np.median(ts)),
                    "p95_ms": float(np.percentile(ts, 95)), "max_ms": float(ts.max()),
-                   "png_bytes": png, "n": args.n}
+                   "png_bytes": png, "n": args.n, "load": load,
+                   "cpu_median_ms": None if cpu is None else float(np.median(cpu))}
             rows.append(row)
+            c = "" if cpu is None else f"{row['cpu_median_ms']:7.1f}"
             print(f"{s:>9} {path:>7} {row['median_ms']:10.1f} {row['p95_ms']:8.1f} "
-                  f"{row['max_ms']:8.1f} {png / 1024:7.1f}")
+                  f"{row['max_ms']:8.1f} {png / 1024:7.1f} {c}")
     out = pathlib.Path(__file__).resolve().parent / "results"
     out.mkdir(exist_ok=True)
     (out / "bench_views.json").write_text(json.dumps(rows, indent=1))

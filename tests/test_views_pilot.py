@@ -83,3 +83,16 @@ def test_slider_mapping_matches_the_text(pilot):
         np.testing.assert_allclose(R @ e, e, atol=1e-12)  # the axis is fixed
         assert not np.allclose(R, np.eye(3))
         pilot[name].value = 0.0
+
+
+def test_gimbal_lock_claim_in_the_text(pilot):
+    """'with yaw 90°, pitch +30° looks exactly like roll -30°' (FIGURE 21)."""
+    plane, yaw, pitch, roll = pilot["plane"], pilot["yaw"], pilot["pitch"], pilot["roll"]
+    yaw.value = 90
+    pitch.value = 30
+    A = plane.matrix
+    pitch.value = 0
+    roll.value = -30
+    np.testing.assert_allclose(plane.matrix, A, atol=1e-12)
+    roll.value = 0
+    yaw.value = 0

@@ -70,6 +70,9 @@ class LiveView:
         One-line messages (errors of callbacks) shown under the view.
     frames_pushed : int
         How many frames were sent to :attr:`image`.
+    cross_thread_requests : int
+        How many updates arrived on another thread than the render thread
+        (JupyterLab 4.6 / ipykernel 7 deliver widget messages on a subshell).
     last_update_s : float
         Kernel-side seconds of the last update (callbacks + render + push).
     """
@@ -87,6 +90,7 @@ class LiveView:
         self._scheduled = False
         self._dirty = False
         self._flushing = False
+        self.cross_thread_requests = 0
         self.frames_pushed = 0
         self.last_update_s = 0.0
         self.status = StatusLine()
@@ -115,6 +119,8 @@ class LiveView:
         """
         if key is None:
             key = id(task)
+        if not self.on_render_thread():
+            self.cross_thread_requests += 1
         with self._lock:
             if task is not None:
                 self._tasks[key] = task
