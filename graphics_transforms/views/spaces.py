@@ -368,14 +368,21 @@ class ImagePanel:
     """
 
     def __init__(self, controller: SpacesController, rgb, render: CameraRender | None = None,
-                 dpi: int = 80):
+                 dpi: int = 80, stacked: bool = True):
         self.ctl, self.render = controller, render
         self.rgb = np.asarray(rgb, dtype=float)
         w, h = controller.size
         n = 2 if render is not None else 1
-        self.fig = _new_figure(n * w / dpi + 0.2 * n, h / dpi + 0.55, dpi)
-        self.axes = self.fig.subplots(1, n, squeeze=False)[0]
-        self.fig.subplots_adjust(left=0.06, right=0.96, top=0.88, bottom=0.09, wspace=0.16)
+        # each axes is exactly w x h screen pixels (one data unit = one pixel); margins in inches
+        left, right, top, bottom = 0.42, 0.22, 0.26, 0.22
+        cell_w, cell_h = left + w / dpi + right, top + h / dpi + bottom
+        fw, fh = (cell_w, n * cell_h) if stacked else (n * cell_w, cell_h)
+        self.fig = _new_figure(fw, fh, dpi)
+        self.axes = []
+        for i in range(n):
+            x0 = (0 if stacked else i * cell_w) + left
+            y0 = ((n - 1 - i) * cell_h if stacked else 0) + bottom
+            self.axes.append(self.fig.add_axes([x0 / fw, y0 / fh, w / dpi / fw, h / dpi / fh]))
         from matplotlib.collections import PolyCollection
 
         ax = self.axes[0]
@@ -426,6 +433,12 @@ class ImagePanel:
 
         self.fig.canvas.draw()
         return encode_png(np.asarray(self.fig.canvas.buffer_rgba())[..., :3].copy())
+
+    @property
+    def png_size(self) -> tuple[int, int]:
+        """(width, height) of :meth:`png` in pixels."""
+        w, h = self.fig.get_size_inches() * self.fig.dpi
+        return int(round(w)), int(round(h))
 
     @property
     def widget(self):
@@ -487,8 +500,8 @@ def spaces_controls(ctl: SpacesController) -> dict:
 
     from .widgets import angle_slider, main_slider
 
-    style = {"description_width": "70px"}
-    lay = W.Layout(width="300px")
+    style = {"description_width": "62px"}
+    lay = W.Layout(width="265px")
 
     def fs(desc, value, rng, fmt=".1f"):
         lo, hi, st = rng
@@ -503,7 +516,8 @@ def spaces_controls(ctl: SpacesController) -> dict:
     for i, ax in enumerate("xyz"):
         c[f"coi_{ax}"] = fs(f"COI {ax}", p["coi"][i], RANGES["coi"])
     lo, hi, st = RANGES["fov"]
-    c["fov"] = angle_slider("fov", float(np.degrees(p["fov"])), lo, hi, st)
+    c["fov"] = angle_slider("fov", float(np.degrees(p["fov"])), lo, hi, st, style=style,
+                            layout=W.Layout(width="265px"))
     c["near"] = fs("near", p["near"], RANGES["near"])
     c["far"] = fs("far", p["far"], RANGES["far"])
     up_opts = [(k, v) for k, v in UP_HINTS.items()]
@@ -570,9 +584,12 @@ def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
 
     from .widgets import Panel
 
-    top = W.HBox([W.VBox([view.image, view.status]), panel.widget],
-                 layout=W.Layout(align_items="flex-start"))
-    cols = [W.VBox(list(c), layout=W.Layout(width="310px", flex="0 0 auto")) for c in control_columns]
+    left = W.VBox([view.image, view.status], layout=W.Layout(flex="0 0 auto"))
+    pw = panel.widget
+    pw.layout = W.Layout(flex="0 0 auto", width=f"{panel.png_size[0]}px",
+                         height=f"{panel.png_size[1]}px", object_fit="contain")
+    top = W.HBox([left, pw], layout=W.Layout(align_items="flex-start"))
+    cols = [W.VBox(list(c), layout=W.Layout(width="272px", flex="0 0 auto")) for c in control_columns]
     rows = [top, W.HBox(cols)]
     if note is not None:
         rows.append(note)
