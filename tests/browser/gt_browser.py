@@ -583,3 +583,25 @@ async () => {
   try { await g.panel.sessionContext.shutdown(); } catch (e) {}
 }
 """
+
+# An element's box, and whether it sits wholly inside the viewport.
+JS_RECT = """
+(el) => {
+  const r = el.getBoundingClientRect();
+  return {x: r.x, y: r.y, w: r.width, h: r.height,
+          inside: r.width > 0 && r.height > 0 && r.top >= 0 && r.left >= 0 &&
+                  r.bottom <= window.innerHeight && r.right <= window.innerWidth};
+}
+"""
+
+# True once an element's box has not moved for 3 animation frames (JupyterLab's
+# content-visibility windowing re-lays out cells as they scroll into view; a screenshot
+# taken before that settles captures the wrong region).
+JS_SETTLED = """
+(el) => {
+  const r = el.getBoundingClientRect(), k = [r.x, r.y, r.width, r.height].join();
+  if (el.__gtBox === k) el.__gtSame = (el.__gtSame || 0) + 1; else { el.__gtBox = k; el.__gtSame = 0; }
+  return el.__gtSame >= 3 && r.width > 0 && r.height > 0;
+}
+"""
+

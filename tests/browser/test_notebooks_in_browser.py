@@ -62,9 +62,29 @@ def _open_lab(page, lab, notebook: str) -> None:
             pytest.fail(f"kernel for {notebook} not idle after {KERNEL_TIMEOUT_MS} ms")
 
 
-def _view_shots(views) -> list[bytes]:
-    return [views.nth(i).screenshot(animations="disabled", timeout=10_000)
-            for i in range(views.count())]
+def _settle(page, el) -> None:
+    """Scroll ``el`` into view and wait until its box stays put for 3 animation frames."""
+    el.scroll_into_view_if_needed()
+    el.evaluate("e => { e.__gtBox = null; e.__gtSame = 0; }")
+    page.wait_for_function(gb.JS_SETTLED, arg=el.element_handle(), polling="raf",
+                           timeout=10_000)
+
+
+def _shot(page, el, settle: bool = True) -> bytes:
+    """Element screenshot taken while the element's box stays put (before == after)."""
+    for _ in range(5):
+        if settle:
+            _settle(page, el)
+        r0 = el.evaluate(gb.JS_RECT)
+        png = el.screenshot(animations="disabled", timeout=10_000)
+        if r0["inside"] and el.evaluate(gb.JS_RECT) == r0:
+            return png
+        settle = True
+    pytest.fail(f"the view's position kept moving; cannot take a reliable screenshot: {r0}")
+
+
+def _view_shots(page, views) -> list[bytes]:
+    return [_shot(page, views.nth(i)) for i in range(views.count())]
 
 
 def _assert_no_problems(page, when: str) -> dict:
@@ -102,14 +122,14 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
 
     views = page.locator(gb.VIEW_IMG_SELECTOR)
     handle = page.locator(gb.HANDLE_SELECTOR).first
-    before = _view_shots(views)
+    before = _view_shots(page, views)
     for i, shot in enumerate(before):
         st = gb.frame_stats(shot)
         assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
             f"view {i} is blank/one colour before the slider moved: {st}")
 
     # Move the main slider with real key presses on its handle.
-    handle.scroll_into_view_if_needed()
+    _settle(page, handle)
     probe = page.evaluate(gb.JS_ARM_PROBE)
     room_right = float(probe["max"]) - float(probe["value"])
     room_left = float(probe["value"]) - float(probe["min"])
@@ -136,7 +156,7 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
         # ... and its pixels change on screen (wall clock, screenshots polled)
         i, deadline = p["view"], t_press + FRAME_TIMEOUT_MS / 1000
         while True:
-            shot = views.nth(i).screenshot(animations="disabled", timeout=10_000)
+            shot = _shot(page, views.nth(i), settle=False)  # in place already: no waits
             if gb.frame_diff(last[i], shot)["changed"] > 0:
                 pixel_ms.append((time.perf_counter() - t_press) * 1000)
                 break
@@ -156,7 +176,7 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
     result.update(latency_ms=latency, pixel_ms=pixel_ms, overlap=min(overlap))
 
     # Every view after the moves: those that changed must still show the scene.
-    after = _view_shots(views)
+    after = _view_shots(page, views)
     changed = [i for i, (a, b) in enumerate(zip(before, after))
                if gb.frame_diff(a, b)["changed"] > 0.001]
     assert changed, "moving the main slider did not change any 3D view"
@@ -170,10 +190,11 @@ def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook):
 
     # Screenshots: the page with the slider and the view it moved, and that view alone.
     gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    views.nth(changed[0]).scroll_into_view_if_needed()
-    handle.scroll_into_view_if_needed()
+    _settle(page, views.nth(changed[0]))
+    _settle(page, handle)
     page.screenshot(path=str(gb.SCREENSHOTS / f"{stem}-{mode}.png"))
     (gb.SCREENSHOTS / f"{stem}-{mode}-view.png").write_bytes(after[changed[0]])
+    (gb.SCREENSHOTS / f"{stem}-{mode}-view-before.png").write_bytes(before[changed[0]])
 
     _assert_no_problems(page, "after moving the slider")
     loopback = [u for u in page.gt_log["blocked"]
