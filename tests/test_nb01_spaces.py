@@ -288,3 +288,16 @@ def test_check_object_direction_names_the_mistakes():
     assert "transpose" in sp.check_object_direction(t / np.linalg.norm(t), M, d).message
     it = np.linalg.inv(M[:3, :3]).T @ d
     assert "normals" in sp.check_object_direction(it / np.linalg.norm(it), M, d).message
+
+
+@pytest.mark.parametrize("eye, fov_deg", [((3.5, 2.5, 5.5), 45), ((-5, 1, 3), 60), ((2, -3, 4), 20),
+                                          ((6, 0.5, -2), 110)])
+def test_package_silhouette_equals_pyvista_render(demo, eye, fov_deg):
+    # the package's projected triangles cover the same pixels as VTK's rasteriser
+    ctl, panel = demo["ctl"], demo["panel"]
+    saved = dict(ctl.params)
+    try:
+        assert ctl.set(eye=eye, coi=(0, 0.3, 0), up=(0, 1, 0), fov=np.radians(fov_deg), near=1.0, far=30)
+        assert panel.silhouette_iou() > 0.99
+    finally:
+        ctl.set(**{k: saved[k] for k in ("eye", "coi", "up", "fov", "near", "far", "pixel")})

@@ -386,14 +386,14 @@ class ImagePanel:
         from matplotlib.collections import PolyCollection
 
         ax = self.axes[0]
-        self.polys = PolyCollection([], edgecolors="none", antialiased=False)
+        self.polys = PolyCollection([], edgecolors="none", antialiased=False, animated=True)
         ax.add_collection(self.polys)
         ax.set_title("package pipeline (matplotlib)", fontsize=9)
         self.marks = []
         self.img = None
         if render is not None:
             self.img = self.axes[1].imshow(np.zeros((h, w, 3), np.uint8), extent=(0, w, h, 0),
-                                           interpolation="nearest")
+                                           interpolation="nearest", animated=True)
             self.axes[1].set_title("pyvista render, same camera", fontsize=9)
         for ax in self.axes:
             ax.set_xlim(0, w)
@@ -404,7 +404,12 @@ class ImagePanel:
             ax.set_xticks([0, w // 2, w])
             ax.set_yticks([0, h // 2, h])
             ax.tick_params(labelsize=7, length=2, pad=1)
-            self.marks.append(ax.plot([], [], "+", color="crimson", ms=14, mew=1.6)[0])
+            self.marks.append(ax.plot([], [], "+", color="crimson", ms=14, mew=1.6,
+                                      animated=True)[0])
+        # Blitting: the axes, ticks and titles never change, so they are drawn once and
+        # each frame only redraws the animated artists on top (about 5x faster).
+        self.fig.canvas.draw()
+        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
         self._widget = None
         self.update()
 
@@ -431,8 +436,16 @@ class ImagePanel:
         """The figure as PNG bytes (one Agg draw, Pillow's fast PNG encoder)."""
         from .scene import encode_png
 
-        self.fig.canvas.draw()
-        return encode_png(np.asarray(self.fig.canvas.buffer_rgba())[..., :3].copy())
+        canvas = self.fig.canvas
+        canvas.restore_region(self._background)
+        if self.img is not None:
+            self.axes[1].draw_artist(self.img)
+        self.axes[0].draw_artist(self.polys)
+        for ax, m in zip(self.axes, self.marks):
+            for spine in ax.spines.values():  # the frame stays on top of the picture
+                ax.draw_artist(spine)
+            ax.draw_artist(m)
+        return encode_png(np.asarray(canvas.buffer_rgba())[..., :3].copy())
 
     @property
     def png_size(self) -> tuple[int, int]:
