@@ -337,3 +337,15 @@ def test_panels_give_png_and_fixed_text():
         bundle = cls()._repr_mimebundle_()
         assert "image/png" in bundle
         assert bundle["text/plain"].startswith("[3D view")
+
+
+def test_pose_view_draws_answers_and_survives_bad_ones():
+    M = gt.frame_from_direction((4, 2, 0), (0, 1, 0), (-1, 0, 1))
+    v = h.PoseView(M, (3, 2, 1))
+    np.testing.assert_allclose(v.scene.matrices["plane"], M)
+    assert not v.view.status.is_error
+    v = h.PoseView(np.full((4, 4), np.nan), (3, 2, 1))
+    assert v.view.status.is_error and "cannot draw" in v.view.status.message
+    np.testing.assert_allclose(v.scene.matrices["plane"], np.eye(4))
+    v = h.PoseView(np.eye(3))  # a 3x3 is drawn as a rotation
+    assert not v.view.status.is_error

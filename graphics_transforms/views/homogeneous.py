@@ -932,8 +932,10 @@ class PlacementView(_Demo):
 class PoseView(_Demo):
     """A still live view of the aircraft placed by ``M`` (exercise 2), with a marker at ``target``.
 
-    No sliders; drag to orbit. ``M`` must be finite (a wrong but finite answer
-    is drawn as it is, so a student can see what their matrix does).
+    No sliders; drag to orbit. A wrong but finite 4×4 (or 3×3) answer is drawn
+    as it is, so a student can see what their matrix does; one that cannot be
+    drawn (wrong shape, NaN) leaves the aircraft at the origin and says why
+    in the view's status line, without a traceback.
     """
 
     def __init__(self, M, target=None):
@@ -941,15 +943,21 @@ class PoseView(_Demo):
 
         from . import layout
         from .live import LiveView
+        from .scene import check_matrix
 
         self.scene, models = _base_scene(azimuth=-40.0, elevation=25.0, distance=11.0)
+        try:
+            M, problem = check_matrix(M, "your matrix"), ""
+        except ValueError as exc:
+            M, problem = np.eye(4), f"cannot draw your matrix: {exc}"
         self.scene.add_mesh(models.aircraft(1.6), name="plane", matrix=M)
         if target is not None:
             ball = models.colored(pv.Sphere(radius=0.15), "nose")
             self.scene.add_mesh(ball, name="target", matrix=_t.translate(target))
-            M = np.asarray(M, dtype=float)
             line = pv.Line(M[:3, 3], np.asarray(target, dtype=float))
             self.scene.add_mesh(line, name="sight", color="#ff7f0e", line_width=1)
         self.view = LiveView(self.scene)
+        if problem:
+            self.view.status.error(problem)
         self.controls = {}
         self.panel = layout(self.view, [])
