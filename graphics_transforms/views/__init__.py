@@ -37,8 +37,29 @@ the view works the same on a laptop, on Binder and on JupyterHub (the browser
 only ever talks to the Jupyter server's address, whatever its base URL), needs
 no WebGL and no extra port. pyvista's trame backends draw into an iframe served
 from ``localhost:<random port>``, which a hub user's browser cannot reach without
-extra proxy configuration, so they are never chosen here. Measured kernel-side
-cost per update is in ``benchmarks/bench_views.py`` (a few ms at 480x360).
+extra proxy configuration, so they are never chosen here (no trame backend is
+offered at all; a static picture is the fallback everywhere).
+
+Measured here (2 shared cores, Mesa llvmpipe through EGL): one update (callback
++ render + PNG + push) costs about 10 ms of CPU at 480x360 and 18 ms at
+800x600; wall-clock median 4-9 ms at 480x360 on a quiet machine
+(``benchmarks/bench_views.py``). In headless Chromium a key press on the main
+slider gives a loaded new frame after about 80-100 ms (median), locally and
+under a hub base URL. The PNG encoder is a minimal one (row filter 0 + zlib
+level 1, about 1 ms): Pillow took 7-10 ms for the same bytes.
+
+Which mode is chosen, and why
+-----------------------------
+:func:`setup` decides ``environment()["mode"]``:
+
+- ``"live"`` in a Jupyter kernel started for a browser (JupyterLab, Notebook 7,
+  Binder, JupyterHub, VS Code): views display as the live widget, with a PNG
+  and a short text next to it in the same output;
+- ``"static"`` when the kernel's parent is nbconvert / nbclient / pytest (nbval)
+  / papermill, or outside a kernel: views display as the PNG and the text only
+  (nothing would render a widget there). ``GT_VIEWS_MODE=live|static``
+  overrides. In doubt it says "live" (an unused widget costs nothing; a lost
+  live view would).
 
 The black-view trap (GUIDE §6) and how it is avoided
 ----------------------------------------------------
