@@ -219,7 +219,7 @@ def frame_from_direction(nose, up_hint=(0.0, 1.0, 0.0), position=None) -> np.nda
 
 
 class ProjectionAlignment(NamedTuple):
-    """What :func:`align_rotations_from_projections` found (angles in radians).
+    """What :func:`align_rotations_from_projections` found (FIGURE 11–12; angles in radians).
 
     ``matrix == T(position) · Rx(x_angle) · Ry(y_angle) · Rz(roll)``.
     """
@@ -359,7 +359,7 @@ def is_rigid_motion(M, atol: float = PLACEMENT_ATOL):
 
 
 class RigidMotionReport(NamedTuple):
-    """Result of :func:`rigid_motion_report`; ``str(report)`` reads as a sentence."""
+    """Result of :func:`rigid_motion_report` (EQ 17); ``str(report)`` reads as a sentence."""
 
     #: True iff the matrix is a rotation plus a translation
     rigid: bool

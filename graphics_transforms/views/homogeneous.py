@@ -1,16 +1,27 @@
-"""Controllers, checkers and figures for notebook 02 (homogeneous matrices, EQ 2–17).
+"""Controllers, live demos, checkers and figures for notebook 02 (homogeneous matrices, EQ 2–17).
 
-GUIDE §5 pattern: each controller holds the state of one live demo and does
-the math through the core (:mod:`graphics_transforms.transforms`,
-:mod:`graphics_transforms.placement`); the notebook only wires sliders to
-``controller.set(...)`` and copies ``controller.matrices`` into a
-:class:`~graphics_transforms.views.Scene`. Controllers take **radians**
-(the sliders of :func:`~graphics_transforms.views.angle_slider` deliver
-radians) and never produce a non-finite matrix at any slider position: the
-degenerate positions (a nose along ±x for FIGURE 11, w → 0 for EQ 11) are
-handled and reported in ``controller.note``.
+Two layers, GUIDE §5:
 
-Also here: the exercise checkers of notebook 02 (numpy + core only) and
+- **Controllers** (``ConventionsDemo``, ``OrderController``,
+  ``BasicTransformController``, ``PivotController``, ``PlacementController``)
+  hold the state of one demo and do the math through the core
+  (:mod:`graphics_transforms.transforms`, :mod:`graphics_transforms.placement`).
+  They take **radians** and never produce a non-finite matrix at any slider
+  position: the degenerate positions (a nose along ±x for FIGURE 11, a zero
+  scale for EQ 10) are handled and reported in ``controller.note``.
+- **Views** (``ConventionsView``, ``OrderView``, ``BasicTransformView``,
+  ``PivotView``, ``PlacementView``, ``PoseView``) build a
+  :class:`~graphics_transforms.views.Scene`, a
+  :class:`~graphics_transforms.views.LiveView` and the widgets, and wire them
+  with :func:`~graphics_transforms.views.connect` exactly as notebook 00 does
+  inline (renders on the main thread; callback errors go to the status line,
+  never a traceback). A notebook cell builds one and ends with it, e.g.
+  ``order = OrderView(); order``; ``view.controls`` are the widgets, which the
+  tests sweep across their ranges. ``OrderView``'s angle slider is notebook
+  02's main slider (CSS class ``gt-main-slider``).
+
+Also here: the exercise checkers of notebook 02 (:func:`check_composition`,
+:func:`check_pose`, :func:`check_rigid_classifier`; numpy + core only) and
 :func:`plot_projections`, the notebook's own FIGURE 11–12.
 """
 
