@@ -206,7 +206,7 @@ def test_cross_thread_change_is_rendered_on_the_loop_thread(plane_scene):
     assert view.image.value != before and not_blank(after)
 
 
-def test_callback_error_goes_to_status_not_traceback(plane_scene):
+def test_callback_error_goes_to_status_not_traceback(plane_scene, capsys, caplog):
     view = views.LiveView(plane_scene)
     s = views.widgets.angle_slider("a", 0, -10, 10)
     n_err = len(views.ERRORS)
@@ -221,6 +221,8 @@ def test_callback_error_goes_to_status_not_traceback(plane_scene):
     assert view.status.is_error and "a must not be positive" in view.status.value
     assert "Traceback" not in view.status.value
     assert len(views.ERRORS) == n_err + 1
+    assert "a must not be positive" in caplog.text  # logged for tests ...
+    assert capsys.readouterr().err == ""  # ... but nothing printed into the notebook
     s.value = -5
     assert not view.status.is_error
 

@@ -18,6 +18,9 @@ import time
 __all__ = ["LiveView", "connect", "ERRORS", "report_error"]
 
 log = logging.getLogger("graphics_transforms.views")
+# No "last resort" printing to stderr in a notebook: the status line shows the
+# message; tests read ERRORS or attach their own handler (pytest's caplog).
+log.addHandler(logging.NullHandler())
 
 #: Every exception caught in a widget callback, newest last (tests read it).
 ERRORS: list[BaseException] = []
