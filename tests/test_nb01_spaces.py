@@ -187,6 +187,8 @@ def test_every_control_swept_without_errors_or_nan(demo):
             _assert_scene_finite(demo["scene"])
             for k in ("view", "proj", "camera_to_world"):
                 assert np.all(np.isfinite(getattr(ctl, k)))
+            polys, face, z = sp.visible_polygons(ctl)
+            assert all(np.all(np.isfinite(p)) for p in polys) and np.all(np.isfinite(z))
         w.value = start
     assert not live.ERRORS
 
@@ -290,14 +292,20 @@ def test_check_object_direction_names_the_mistakes():
     assert "normals" in sp.check_object_direction(it / np.linalg.norm(it), M, d).message
 
 
-@pytest.mark.parametrize("eye, fov_deg", [((3.5, 2.5, 5.5), 45), ((-5, 1, 3), 60), ((2, -3, 4), 20),
-                                          ((6, 0.5, -2), 110)])
-def test_package_silhouette_equals_pyvista_render(demo, eye, fov_deg):
-    # the package's projected triangles cover the same pixels as VTK's rasteriser
+@pytest.mark.parametrize("eye, fov_deg, near, far", [
+    ((3.5, 2.5, 5.5), 45, 1.0, 30.0), ((-5, 1, 3), 60, 1.0, 30.0), ((2, -3, 4), 20, 1.0, 30.0),
+    ((6, 0.5, -2), 110, 1.0, 30.0),
+    ((3.5, 2.5, 5.5), 45, 1.5, 6.5),  # the far plane cuts the aircraft
+    ((3.5, 2.5, 5.5), 45, 6.5, 10.0),  # the near plane cuts it
+    ((0.5, 0.6, 0.2), 100, 0.1, 10.0),  # the eye inside the fuselage
+])
+def test_package_silhouette_equals_pyvista_render(demo, eye, fov_deg, near, far):
+    # the package's clipped, projected triangles cover the same pixels as VTK's rasteriser
     ctl, panel = demo["ctl"], demo["panel"]
     saved = dict(ctl.params)
     try:
-        assert ctl.set(eye=eye, coi=(0, 0.3, 0), up=(0, 1, 0), fov=np.radians(fov_deg), near=1.0, far=30)
+        assert ctl.set(eye=eye, coi=(0, 0.3, 0), up=(0, 1, 0), fov=np.radians(fov_deg), near=near,
+                       far=far)
         assert panel.silhouette_iou() > 0.99
     finally:
         ctl.set(**{k: saved[k] for k in ("eye", "coi", "up", "fov", "near", "far", "pixel")})

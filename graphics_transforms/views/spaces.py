@@ -41,6 +41,7 @@ __all__ = [
     "spaces_controls",
     "control_columns",
     "mesh_arrays",
+    "visible_polygons",
     "pipeline_diagram",
     "Picture",
     "check_camera_frame",
@@ -221,6 +222,10 @@ class SpacesController:
         px, py = self.params["pixel"]
         what = (f"hits triangle {int(hit.triangle)} at t = {float(hit.t):.2f}" if hit
                 else "misses the aircraft")
+        if hit:
+            depth = -float(_t.transform_points(self.view, self.ray["hit_world"])[2])
+            if not self.params["near"] <= depth <= self.params["far"]:
+                what += " (outside near-far: clipped, not in the picture)"
         f = np.degrees(self.params["fov"])
         return (f"fov {f:.0f}°, near {self.params['near']:.1f}, far {self.params['far']:.1f}; "
                 f"ray through pixel ({px}, {py}) {what}")
@@ -351,13 +356,66 @@ def _shade(ctl: SpacesController, rgb: np.ndarray) -> np.ndarray:
     return np.clip(rgb / 255.0 * (0.35 + 0.65 * lam[:, None]), 0, 1)
 
 
+def _clip_z(poly: np.ndarray, c: float, keep_below: bool) -> np.ndarray:
+    """Sutherland–Hodgman: the part of an eye-space polygon with ``z ≤ c`` (or ``z ≥ c``)."""
+    out = []
+    n = len(poly)
+    for i in range(n):
+        a, b = poly[i], poly[(i + 1) % n]
+        ina = a[2] <= c if keep_below else a[2] >= c
+        inb = b[2] <= c if keep_below else b[2] >= c
+        if ina:
+            out.append(a)
+        if ina != inb:  # the edge crosses the plane: keep the crossing point
+            t = (c - a[2]) / (b[2] - a[2])
+            out.append(a + t * (b - a))
+    return np.array(out).reshape(-1, 3)
+
+
+def visible_polygons(ctl: SpacesController):
+    """The object's faces clipped to the near and far planes, in pixels (FIGURE 8).
+
+    Clipping happens in eye space, *before* the perspective divide, as a GPU
+    does it: a triangle wholly between the planes is kept as it is, one that
+    crosses a plane is cut along it (Sutherland–Hodgman), one wholly outside is
+    dropped. So nothing behind the eye ever reaches the divide.
+
+    Returns
+    -------
+    polygons : list of ndarray (k, 2)
+        Pixel coordinates of each visible (possibly clipped) face, 3 to 5 corners.
+    face : ndarray of int
+        Which face of ``ctl.faces`` each polygon comes from.
+    z : ndarray
+        Mean eye-space z of each polygon (more negative = farther).
+    """
+    near, far = ctl.params["near"], ctl.params["far"]
+    tri_eye = ctl.projection.eye[ctl.faces]  # (F, 3, 3)
+    z = tri_eye[..., 2]
+    inside = (z <= -near) & (z >= -far)
+    whole = inside.all(axis=1)
+    polys = list(ctl.projection.pixels[ctl.faces[whole]])
+    face = list(np.nonzero(whole)[0])
+    zs = list(z[whole].mean(axis=1))
+    partial = np.nonzero(~whole & ~((z > -near).all(axis=1) | (z < -far).all(axis=1)))[0]
+    for k in partial:
+        poly = _clip_z(_clip_z(tri_eye[k], -near, True), -far, False)
+        if len(poly) >= 3:
+            pr = _pl.project_points(poly, np.eye(4), ctl.proj, ctl.viewport)  # already eye space
+            polys.append(pr.pixels)
+            face.append(k)
+            zs.append(poly[:, 2].mean())
+    return polys, np.array(face, dtype=np.int64), np.array(zs)
+
+
 class ImagePanel:
     """What the camera sees, twice: the package's pipeline (left) and pyvista (right).
 
-    Left: every triangle whose three vertices lie inside the near/far range is
-    projected with :func:`~graphics_transforms.pipeline.project_points` (the
-    perspective divide) and painted far-to-near (painter's algorithm) with
-    matplotlib; y points **down** as in the pixel convention. Right: the
+    Left: every triangle, clipped to the near and far planes
+    (:func:`visible_polygons`), is projected with
+    :func:`~graphics_transforms.pipeline.project_points` (the perspective
+    divide) and painted far-to-near (painter's algorithm) with matplotlib; y
+    points **down** as in the pixel convention. Right: the
     :class:`CameraRender` image on the same pixel axes. The picked pixel is
     marked on both.
 
@@ -416,14 +474,10 @@ class ImagePanel:
     def update(self) -> None:
         """Redraw from the controller (and re-render pyvista's view)."""
         ctl = self.ctl
-        pr = ctl.projection
-        f = ctl.faces
-        depth = pr.depth[f]  # (F, 3), NaN behind the eye
-        keep = np.all(np.isfinite(depth) & (depth >= 0) & (depth <= 1), axis=1)
-        tri = pr.pixels[f[keep]]
-        order = np.argsort(pr.eye[f[keep], 2].mean(axis=1))  # most negative z (farthest) first
-        self.polys.set_verts(list(tri[order]))
-        self.polys.set_facecolors(_shade(ctl, self.rgb)[keep][order])
+        polys, face, z = visible_polygons(ctl)
+        order = np.argsort(z)  # most negative z (farthest) first
+        self.polys.set_verts([polys[i] for i in order])
+        self.polys.set_facecolors(_shade(ctl, self.rgb)[face[order]] if len(face) else [])
         px, py = ctl.ray["pixel_center"]
         for m in self.marks:
             m.set_data([px], [py])
@@ -478,10 +532,9 @@ class ImagePanel:
         """
         if self.render is None:
             raise ValueError("expected an ImagePanel made with a CameraRender to compare with")
-        pr, f = self.ctl.projection, self.ctl.faces
-        depth = pr.depth[f]
-        keep = np.all(np.isfinite(depth) & (depth >= 0) & (depth <= 1), axis=1)
-        ours = _rasterise(pr.pixels[f[keep]], self.ctl.size)
+        polys, _, _ = visible_polygons(self.ctl)
+        fan = [np.stack([p[0], p[i], p[i + 1]]) for p in polys for i in range(1, len(p) - 1)]
+        ours = _rasterise(np.array(fan).reshape(-1, 3, 2), self.ctl.size)
         img = self.render.image()[..., :3].astype(int)
         bg = np.array(self.render.plotter.background_color.int_rgb)
         theirs = np.abs(img - bg).sum(axis=-1) > 0  # not the background colour
