@@ -364,7 +364,8 @@ class RigidMotionReport(NamedTuple):
     #: True iff the matrix is a rotation plus a translation
     rigid: bool
     #: short keywords among ``"projective"``, ``"homogeneous_scale"``, ``"scale"``,
-    #: ``"shear"``, ``"reflection"``; empty when rigid
+    #: ``"shear"``, ``"reflection"`` (and ``"not_orthonormal"`` for a matrix just
+    #: outside the tolerance that fits none of them); empty when rigid
     kinds: tuple
     #: one human-readable sentence per kind
     reasons: tuple
@@ -469,7 +470,18 @@ def rigid_motion_report(M, atol: float = PLACEMENT_ATOL) -> RigidMotionReport:
             f"reflection: det of the upper 3×3 is {det:.4g} < 0, a mirror image "
             f"(a rotation has det +1)"
         )
-    return RigidMotionReport(not kinds, tuple(kinds), tuple(reasons))
+    # The verdict is is_rigid_motion's; the reasons above explain it. At the
+    # edge of the tolerance the two tests may disagree: keep them consistent.
+    if is_rigid_motion(M, atol):
+        return RigidMotionReport(True, (), ())
+    if not kinds:
+        ortho = float(np.abs(A.T @ A - np.eye(3)).max())
+        kinds.append("not_orthonormal")
+        reasons.append(
+            f"not_orthonormal: max |AᵀA - I| = {ortho:.3g} and det = {det:.6g} for the upper "
+            f"3×3 A, beyond the tolerance {atol:g}"
+        )
+    return RigidMotionReport(False, tuple(kinds), tuple(reasons))
 
 
 def _one_4x4(M) -> np.ndarray:

@@ -335,3 +335,21 @@ def test_reexported_from_package():
     for name in ("matrix_from_axes", "frame_from_direction", "align_rotations_from_projections",
                  "is_rigid_motion", "rigid_motion_report", "rotate_about_point"):
         assert getattr(gt, name) is getattr(gt.placement, name)
+
+
+@given(arrays(float, (4, 4), elements=st.floats(-2, 2, allow_nan=False)), st.booleans())
+def test_report_agrees_with_is_rigid_motion(M, affine):
+    if affine:
+        M[3] = [0, 0, 0, 1]
+    r = rigid_motion_report(M)
+    assert r.rigid == is_rigid_motion(M)
+    assert len(r.kinds) == len(r.reasons)
+    assert r.rigid or r.kinds  # not rigid -> at least one reason
+
+
+@given(seed, vec3)
+def test_report_of_a_rigid_motion_with_its_transpose(s, p):
+    M = matrix_from_axes(*random_rotation(s).T, position=p)
+    assert rigid_motion_report(M).rigid
+    if np.linalg.norm(p) > 1e-3:
+        assert "projective" in rigid_motion_report(M.T).kinds  # row-vector form: t in the bottom row
