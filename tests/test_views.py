@@ -478,3 +478,15 @@ def test_callback_that_moves_another_slider_gives_one_frame(plane_scene):
     assert view.frames_pushed == n + 1
     assert seen[-1] == pytest.approx(np.radians(20))
     np.testing.assert_allclose(plane_scene.matrix("plane"), views.controllers.rot_y(np.radians(20)))
+
+
+def test_importing_views_is_lazy():
+    """``from graphics_transforms import views`` loads no pyvista/ipywidgets/matplotlib,
+    so setup() can set VTK_DEFAULT_OPENGL_WINDOW before pyvista is imported."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from graphics_transforms import views; views.environment(); "
+            "print(sorted(m for m in ('pyvista', 'vtk', 'ipywidgets', 'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
