@@ -29,6 +29,7 @@ test-fast: $(STAMP)
 ## make bench: the side-by-side benchmarks (by hand, not part of the tests)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_core.py
+	$(PY) benchmarks/bench_views.py
 
 ## make student: student copies of the notebooks (solutions stubbed out) in student/
 student:
