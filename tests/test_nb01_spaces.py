@@ -309,3 +309,24 @@ def test_package_silhouette_equals_pyvista_render(demo, eye, fov_deg, near, far)
         assert panel.silhouette_iou() > 0.99
     finally:
         ctl.set(**{k: saved[k] for k in ("eye", "coi", "up", "fov", "near", "far", "pixel")})
+
+
+def test_ray_casting_every_pixel_reproduces_the_rendered_silhouette():
+    # FIGURE 9 for a whole image: a ray through every pixel centre, carried to object space,
+    # hits the aircraft exactly where VTK's render has aircraft pixels
+    from graphics_transforms import views
+
+    views.setup()
+    mesh = views.models.aircraft()
+    verts, faces, _ = sp.mesh_arrays(mesh)
+    model = gt.translate(0, 0.5, 0) @ gt.rotate_y(np.radians(70))
+    ctl = sp.SpacesController(verts, faces, model=model, size=(128, 96), eye=(3.5, 2.5, 5.5),
+                              coi=(0, 0.3, 0), fov=np.radians(45), near=1.0, far=30.0)
+    img = sp.CameraRender(mesh, ctl).image()[..., :3].astype(int)
+    rendered = np.abs(img - 255).sum(axis=-1) > 0
+    ys, xs = np.mgrid[0:96, 0:128] + 0.5
+    o, d = gt.ray_from_pixel(xs, ys, ctl.proj, ctl.viewport)
+    o, d = gt.ray_to_space(np.linalg.inv(ctl.model) @ ctl.camera_to_world, o, d)
+    cast = gt.ray_mesh_intersect(o, d, verts, faces).hit
+    assert rendered.sum() > 100
+    assert (cast & rendered).sum() / (cast | rendered).sum() > 0.98
