@@ -524,7 +524,8 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
     For each triangle ``(A, B, C)`` solve ``origin + t·d = (1−b1−b2)·A + b1·B + b2·C``
     by Cramer's rule (Möller & Trumbore 1997), vectorised over all triangles;
     keep ``t ≥ t_min``, ``b1, b2 ≥ 0``, ``b1 + b2 ≤ 1`` and return the nearest.
-    Triangles are two-sided; rays parallel to a triangle's plane miss it.
+    Triangles are two-sided; rays parallel to a triangle's plane miss it. Rays
+    that miss the mesh's bounding sphere are culled before the triangle tests.
 
     Parameters
     ----------
@@ -559,10 +560,24 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
     t_out = np.full(n, np.inf)
     tri_out = np.full(n, -1, dtype=np.int64)
     bary_out = np.full((n, 2), np.nan)
+    # Cull first: only rays that meet the mesh's bounding sphere are tested against
+    # every triangle (a whole image of rays mostly misses a small model).
+    cand = np.zeros(n, dtype=bool)
+    if len(f):
+        used = verts[np.unique(f)]
+        centre = (used.min(axis=0) + used.max(axis=0)) / 2.0
+        radius = float(np.linalg.norm(used - centre, axis=1).max()) * (1 + 1e-9) + 1e-12
+        oc = O - centre
+        a = np.sum(D * D, axis=1)
+        b = np.sum(oc * D, axis=1)
+        disc = b * b - a * (np.sum(oc * oc, axis=1) - radius**2)
+        cand = (disc >= 0) & ((-b + np.sqrt(np.maximum(disc, 0.0))) / a >= t_min)
+    idx_all = np.nonzero(cand)[0]
     step = max(1, int(chunk) // max(1, len(f)))
     tol = 1e-12
-    for s in range(0, n if len(f) else 0, step):
-        Oc, Dc = O[s:s + step, None, :], D[s:s + step, None, :]  # (R, 1, 3)
+    for s0 in range(0, len(idx_all), step):
+        s = idx_all[s0:s0 + step]  # indices of this chunk's rays
+        Oc, Dc = O[s, None, :], D[s, None, :]  # (R, 1, 3)
         p = np.cross(Dc, e2)  # (R, F, 3)
         det = np.sum(e1 * p, axis=-1)  # (R, F)
         scale = np.linalg.norm(e1, axis=-1) * np.linalg.norm(e2, axis=-1) * np.linalg.norm(Dc, axis=-1)
@@ -579,9 +594,9 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
         r = np.arange(len(k))
         tk = t[r, k]
         hit = np.isfinite(tk)
-        t_out[s:s + step] = tk
-        tri_out[s:s + step] = np.where(hit, k, -1)
-        bary_out[s:s + step] = np.where(hit[:, None], np.stack([b1[r, k], b2[r, k]], -1), np.nan)
+        t_out[s] = tk
+        tri_out[s] = np.where(hit, k, -1)
+        bary_out[s] = np.where(hit[:, None], np.stack([b1[r, k], b2[r, k]], -1), np.nan)
     hit = np.isfinite(t_out)
     point = np.where(hit[:, None], O + np.where(hit, t_out, 0.0)[:, None] * D, np.nan)
     return RayHit(

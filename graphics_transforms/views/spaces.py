@@ -44,6 +44,8 @@ __all__ = [
     "visible_polygons",
     "pipeline_diagram",
     "Picture",
+    "ray_cast_depth",
+    "depth_picture",
     "check_camera_frame",
     "check_pixel",
     "check_object_direction",
@@ -753,6 +755,55 @@ def _box(x, y, w, h):
 
     return FancyBboxPatch((x, y), w, h, boxstyle="round,pad=0.02,rounding_size=0.08",
                           fc="#eef3fb", ec="#1f4e9a", lw=1.2)
+
+
+# --------------------------------------------------------------------------- FIGURE 9, every pixel
+def ray_cast_depth(ctl: SpacesController, scale: float = 1.0) -> np.ndarray:
+    """Cast one ray through every pixel centre (FIGURE 9 for a whole image).
+
+    Each ray is built in eye space (:func:`~graphics_transforms.pipeline.ray_from_pixel`),
+    carried to object space with ``M⁻¹ V⁻¹`` in one matrix, and intersected with
+    the mesh there.
+
+    Parameters
+    ----------
+    ctl : SpacesController
+        The camera and the object.
+    scale : float
+        Image resolution relative to ``ctl.size`` (0.5: half the pixels each way).
+
+    Returns
+    -------
+    t : ndarray, shape (h, w)
+        Ray parameter of the hit (the distance from the eye for a rigid model
+        matrix); ``inf`` where the ray misses.
+    """
+    if not (np.isfinite(scale) and 0 < scale <= 4):
+        raise ValueError(f"expected 0 < scale <= 4, got {scale!r}")
+    w, h = (max(1, int(round(n * scale))) for n in ctl.size)
+    ys, xs = np.mgrid[0:h, 0:w] + 0.5  # pixel centres
+    o, d = _pl.ray_from_pixel(xs, ys, ctl.proj, _pl.viewport_matrix(w, h))
+    o, d = _pl.ray_to_space(ctl.model_inv @ ctl.camera_to_world, o, d)  # eye -> object
+    return _pl.ray_mesh_intersect(o, d, ctl.vertices, ctl.faces).t
+
+
+def depth_picture(t: np.ndarray, size=None) -> Picture:
+    """The result of :func:`ray_cast_depth` as an image: colour = distance, white = miss."""
+    h, w = t.shape
+    W_, H_ = size if size is not None else (w, h)
+    fig = _new_figure(5.0, 5.0 * H_ / W_ * 0.82 + 0.5, 80)
+    ax = fig.add_axes([0.08, 0.1, 0.72, 0.8])
+    masked = np.ma.masked_invalid(np.where(np.isfinite(t), t, np.nan))
+    im = ax.imshow(masked, extent=(0, W_, H_, 0), cmap="viridis", interpolation="nearest")
+    ax.set_facecolor("white")
+    ax.grid(False)
+    ax.set_title(f"ray casting: one ray per pixel ({w}x{h} rays)", fontsize=9)
+    ax.tick_params(labelsize=7)
+    cax = fig.add_axes([0.83, 0.1, 0.03, 0.8])
+    cb = fig.colorbar(im, cax=cax)
+    cb.set_label("distance from the eye", fontsize=8)
+    cb.ax.tick_params(labelsize=7)
+    return Picture(fig, f"ray-cast depth image, {w}x{h} rays")
 
 
 # --------------------------------------------------------------------------- checkers
