@@ -334,7 +334,8 @@ def test_ray_casting_every_pixel_reproduces_the_rendered_silhouette():
 
 def test_ray_cast_depth_and_picture(demo):
     t = sp.ray_cast_depth(demo["ctl"], scale=0.25)
-    assert t.shape == (48, 64) and np.isfinite(t).any() and np.isinf(t).any()
+    w, h = demo["ctl"].size
+    assert t.shape == (h // 4, w // 4) and np.isfinite(t).any() and np.isinf(t).any()
     assert np.all(t[np.isfinite(t)] > 0)
     assert sp.depth_picture(t, demo["ctl"].size)._repr_png_()[:4] == b"\x89PNG"
     with pytest.raises(ValueError, match="scale"):
