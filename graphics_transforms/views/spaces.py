@@ -36,7 +36,6 @@ __all__ = [
     "CameraRender",
     "ImagePanel",
     "WorldActors",
-    "SpacesPanel",
     "spaces_layout",
     "spaces_controls",
     "control_columns",
@@ -645,8 +644,9 @@ def _compose_png(pngs) -> bytes:
 def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
     """World view and image panel side by side, control columns below.
 
-    Returns a :class:`SpacesPanel` (a ``views.Panel``), whose static PNG shows
-    both pictures. Make it the last expression of the cell.
+    Returns a ``views.Panel`` whose static PNG (what nbconvert, GitHub and an
+    unexecuted notebook show) has both pictures side by side. Make it the last
+    expression of the cell.
     """
     import ipywidgets as W
 
@@ -675,9 +675,6 @@ def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
     out = _SpacesPanel(view, [box], layout=W.Layout(display="flex", flex_flow="column"))
     out._gt_controls = [w for c in control_columns for w in c]
     return out
-
-
-SpacesPanel = spaces_layout  # the public name of the layout (a Panel subclass instance)
 
 
 # --------------------------------------------------------------------------- FIGURE 8
