@@ -327,7 +327,8 @@ def make_demo_notebook(path: Path, variant: str = "ok") -> Path:
     ``variant`` other than ``"ok"`` breaks it on purpose: ``direct`` (renders on the comm
     thread: the black-view trap), ``static``, ``callback_error``, ``black``, ``cell_error``
     (a cell raises) and ``foreign_port`` (an iframe from another localhost port: fine on a
-    laptop, blocked in hub mode). Run the test against such notebooks with
+    laptop, blocked in hub mode); ``no_kernelspec`` is a working notebook without kernelspec
+    metadata (JupyterLab opens its kernel picker, which the test must dismiss). Run the test against such notebooks with
     ``GT_BROWSER_NOTEBOOKS=<dir>``; every variant but ``ok`` must fail (``foreign_port``
     only in hub mode).
     """
@@ -341,7 +342,7 @@ def make_demo_notebook(path: Path, variant: str = "ok") -> Path:
     elif variant == "foreign_port":
         sources.append("from IPython.display import IFrame\n"
                        "IFrame('http://localhost:9/view', width=200, height=100)")
-    elif variant != "ok":
+    elif variant not in ("ok", "no_kernelspec"):
         raise ValueError(f"unknown demo variant {variant!r}")
     cells = []
     for i, src in enumerate(sources):
@@ -359,6 +360,8 @@ def make_demo_notebook(path: Path, variant: str = "ok") -> Path:
         },
         "nbformat": 4, "nbformat_minor": 5,
     }
+    if variant == "no_kernelspec":  # JupyterLab asks for a kernel: the test must accept it
+        del nb["metadata"]["kernelspec"]
     path.write_text(json.dumps(nb, indent=1))
     return path
 
