@@ -463,8 +463,9 @@ class ImagePanel:
             ax.set_xticks([0, w // 2, w])
             ax.set_yticks([0, h // 2, h])
             ax.tick_params(labelsize=7, length=2, pad=1)
-            self.marks.append(ax.plot([], [], "+", color="crimson", ms=14, mew=1.6,
-                                      animated=True)[0])
+            for colour, mew in (("white", 4.0), ("crimson", 1.8)):  # a haloed cross
+                self.marks.append((ax, ax.plot([], [], "+", color=colour, ms=16, mew=mew,
+                                               animated=True)[0]))
         # Blitting: the axes, ticks and titles never change, so they are drawn once and
         # each frame only redraws the animated artists on top (about 5x faster).
         self.fig.canvas.draw()
@@ -480,7 +481,7 @@ class ImagePanel:
         self.polys.set_verts([polys[i] for i in order])
         self.polys.set_facecolors(_shade(ctl, self.rgb)[face[order]] if len(face) else [])
         px, py = ctl.ray["pixel_center"]
-        for m in self.marks:
+        for _, m in self.marks:
             m.set_data([px], [py])
         if self.render is not None:
             self.img.set_data(self.render.image())
@@ -496,9 +497,10 @@ class ImagePanel:
         if self.img is not None:
             self.axes[1].draw_artist(self.img)
         self.axes[0].draw_artist(self.polys)
-        for ax, m in zip(self.axes, self.marks):
+        for ax in self.axes:
             for spine in ax.spines.values():  # the frame stays on top of the picture
                 ax.draw_artist(spine)
+        for ax, m in self.marks:
             ax.draw_artist(m)
         return encode_png(np.asarray(canvas.buffer_rgba())[..., :3].copy())
 
