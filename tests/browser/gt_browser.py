@@ -425,7 +425,8 @@ async (path) => {
   await app.started; await app.restored;
   const panel = await app.commands.execute('docmanager:open', {path, factory: 'Notebook'});
   window.__gt = {panel, errors: [], stderr: [], runDone: false, runResult: null};
-  await panel.context.ready;
+  await Promise.race([panel.context.ready, new Promise((_, reject) => setTimeout(
+    () => reject(new Error('notebook ' + path + ' did not load within 30 s')), 30000))]);
   panel.sessionContext.iopubMessage.connect((_, msg) => {
     const t = msg.header.msg_type, c = msg.content;
     if (t === 'error') window.__gt.errors.push(`${c.ename}: ${c.evalue}\\n` + (c.traceback || []).join('\\n'));

@@ -1,17 +1,28 @@
 """Every notebook, run in a real JupyterLab in headless Chromium, its main slider moved by key presses.
 
-For each ``notebooks/*.ipynb`` and each mode (``local``; ``hub`` = base URL
-``/user/student/`` with every other port blocked) the test opens the notebook, runs all
-cells, waits for the kernel to go idle, and asserts:
+For each ``notebooks/*.ipynb`` (collected at import) and each mode (``local``: JupyterLab
+at ``/``; ``hub``: under ``/user/student/`` with every request to another host or port
+aborted) the test opens the notebook, clears outputs, runs all cells, waits until every
+code cell ran and the kernel is idle, and asserts:
 
-- no error output, no traceback (cell outputs, stderr, widget callbacks via iopub) and no
-  "Error displaying widget" anywhere;
+- no error output and no traceback: cell outputs (model and DOM), stderr and errors on the
+  kernel's iopub channel (so widget-callback failures after a slider move count too), the
+  views layer's ``.gt-status`` warning line, "Error displaying widget";
 - at least one widget and one ``.gt-view3d`` image with a loaded, non-empty ``src``;
-- pressing ArrowRight on the ``.gt-main-slider`` handle changes the 3D view's pixels and
-  the new frame is neither blank nor one colour.
+- 5 real ArrowRight (or ArrowLeft at the top end) presses on the ``.gt-main-slider``
+  handle each change the view's pixels (element screenshots), and every new frame is
+  neither blank/black/one colour (std, colour count) nor garbage (colour overlap with the
+  first frame: the black-view trap of GUIDE section 6 gives black or noise frames).
 
-It prints the keypress-to-new-frame latency (target <= 250 ms; printed, not asserted) and
-saves ``tests/screenshots/<notebook>-<mode>.png`` (plus ``-view.png``) after the moves.
+Printed, not asserted (target <= 250 ms): keydown -> first animation frame painted with
+the new image (page clock), and keydown -> changed element screenshot (wall clock; an
+upper bound that includes screenshot time). Screenshots after the moves go to
+``tests/screenshots/<notebook>-<mode>.png`` plus ``-view.png`` / ``-view-before.png``.
+
+Environment: ``GT_REQUIRE_BROWSER=1`` makes a missing Chromium a failure (``.ci/run``);
+``GT_CHROMIUM`` overrides ``/usr/bin/chromium``; ``GT_BROWSER_NOTEBOOKS=<dir>`` tests
+other notebooks (e.g. the broken variants of ``gt_browser.make_demo_notebook``);
+``GT_BROWSER_DEMO=1`` adds the harness' own demo notebook.
 """
 
 from __future__ import annotations
