@@ -19,3 +19,13 @@ settings.register_profile(
 )
 settings.register_profile("thorough", max_examples=2000, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
+
+
+def pytest_collection_modifyitems(config, items):
+    """Run the browser tests last.
+
+    They are the slowest, and Playwright's sync API keeps an asyncio loop
+    running on the main thread for the rest of the session, which would break
+    unit tests that start their own loop (the views' cross-thread test).
+    """
+    items.sort(key=lambda item: item.get_closest_marker("browser") is not None)
