@@ -47,6 +47,8 @@ import warnings
 import numpy as np
 
 from ._validate import as_angles, as_rotation_matrices, as_vectors
+from .axis_angle import matrix_from_axis_angle
+from .transforms import rotate_x, rotate_y, rotate_z
 
 __all__ = [
     "GimbalLockWarning",
@@ -79,44 +81,23 @@ class GimbalLockWarning(UserWarning):
 # the public 4×4 versions are rotate_x/rotate_y/rotate_z in transforms.py.
 # --------------------------------------------------------------------------
 
-def _rot(angle, i: int, j: int) -> np.ndarray:
-    """Rotation by ``angle`` in the (i, j) plane, ``R[i,j] = -sin``."""
-    a = np.asarray(angle, dtype=float)
-    c, s = np.cos(a), np.sin(a)
-    R = np.zeros(a.shape + (3, 3))
-    k = 3 - i - j
-    R[..., k, k] = 1.0
-    R[..., i, i] = c
-    R[..., j, j] = c
-    R[..., i, j] = -s
-    R[..., j, i] = s
-    return R
-
-
 def _rx(angle) -> np.ndarray:
-    """3×3 rotation about x (EQ 12, upper-left block)."""
-    return _rot(angle, 1, 2)  # EQ 12
+    """3×3 rotation about x (EQ 12, upper-left block of ``rotate_x``)."""
+    return rotate_x(angle)[..., :3, :3]  # EQ 12
 
 
 def _ry(angle) -> np.ndarray:
     """3×3 rotation about y (EQ 13, upper-left block): ``R[0,2] = +sin``."""
-    return _rot(angle, 2, 0)  # EQ 13
+    return rotate_y(angle)[..., :3, :3]  # EQ 13
 
 
 def _rz(angle) -> np.ndarray:
     """3×3 rotation about z (EQ 14, upper-left block)."""
-    return _rot(angle, 0, 1)  # EQ 14
+    return rotate_z(angle)[..., :3, :3]  # EQ 14
 
 
-def _rodrigues(axis: np.ndarray, angle) -> np.ndarray:
-    """3×3 rotation about a *unit* ``axis`` (..., 3) by ``angle`` (...)."""
-    a = np.asarray(angle, dtype=float)[..., None, None]
-    K = np.zeros(axis.shape[:-1] + (3, 3))
-    x, y, z = axis[..., 0], axis[..., 1], axis[..., 2]
-    K[..., 0, 1], K[..., 0, 2] = -z, y
-    K[..., 1, 0], K[..., 1, 2] = z, -x
-    K[..., 2, 0], K[..., 2, 1] = -y, x
-    return np.eye(3) + np.sin(a) * K + (1.0 - np.cos(a)) * (K @ K)
+#: 3×3 rotation about an axis (Rodrigues); the package has one implementation.
+_rodrigues = matrix_from_axis_angle
 
 
 # --------------------------------------------------------------------------

@@ -17,12 +17,12 @@ from functools import reduce
 
 import numpy as np
 
+from .axis_angle import matrix_from_axis_angle
 from ._validate import (
     as_angles,
     as_float_array,
     as_matrices,
     as_vectors,
-    unit_vectors,
 )
 
 __all__ = [
@@ -249,27 +249,9 @@ def rotate_axis(axis, angle) -> np.ndarray:
     -------
     R : ndarray, shape (..., 4, 4)
     """
-    k = unit_vectors(axis, "axis")
-    a = as_angles(angle, "angle")
-    try:
-        lead = np.broadcast_shapes(k.shape[:-1], a.shape)
-    except ValueError:
-        raise ValueError(
-            f"expected axis (..., 3) and angle (...) whose leading shapes broadcast, "
-            f"got axis {k.shape} and angle {a.shape}"
-        ) from None
-    k = np.broadcast_to(k, lead + (3,))
-    a = np.broadcast_to(a, lead)
-    c, s = np.cos(a)[..., None, None], np.sin(a)[..., None, None]
-    x, y, z = k[..., 0], k[..., 1], k[..., 2]
-    zero = np.zeros_like(x)
-    K = np.stack(  # cross-product matrix [k]x
-        [np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)],
-        axis=-2,
-    )
-    kkT = k[..., :, None] * k[..., None, :]
-    R = _eye_stack(lead)
-    R[..., :3, :3] = c * np.eye(3) + s * K + (1.0 - c) * kkT  # Rodrigues
+    R3 = matrix_from_axis_angle(axis, angle)  # Rodrigues, one implementation
+    R = _eye_stack(R3.shape[:-2])
+    R[..., :3, :3] = R3
     return R
 
 
