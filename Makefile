@@ -5,6 +5,8 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 PORT   ?= 8888
+# JupyterLab refuses to run as root unless told (containers, CI machines).
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 
 .PHONY: lab test test-fast bench student clean
 
@@ -16,7 +18,7 @@ $(STAMP): pyproject.toml
 ## make lab: open the notebooks in JupyterLab (localhost only, with its token)
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab --ServerApp.ip=127.0.0.1 --ServerApp.port=$(PORT) \
-	    --ServerApp.root_dir=notebooks
+	    --ServerApp.root_dir=notebooks $(ROOT_FLAG)
 
 ## make test: unit tests, nbval over notebooks/, and the browser tests
 test: $(STAMP)
