@@ -270,7 +270,7 @@ def test_panel_mimebundle_static_and_live(plane_scene, monkeypatch):
     view, ctl, yaw = _wired(plane_scene)
     panel = views.layout(view, [yaw])
     data = panel._repr_mimebundle_()
-    assert set(data) == {"image/png", "text/plain"}  # static: no frontend under pytest
+    assert set(data) == {"image/png", "text/plain", "text/html"}  # static: no frontend under pytest
     assert base64.b64decode(data["image/png"])[:8] == b"\x89PNG\r\n\x1a\n"
     assert data["text/plain"] == panel._repr_mimebundle_()["text/plain"]
     assert "0x" not in data["text/plain"]  # deterministic, nothing nbval must sanitize
@@ -490,3 +490,187 @@ def test_importing_views_is_lazy():
             "print(sorted(m for m in ('pyvista', 'vtk', 'ipywidgets', 'matplotlib') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+# -- rendered matrices in static cells (show_matrix) -----------------------------
+
+def test_show_matrix_html_and_deterministic_text():
+    M = views.controllers.rot_z(np.pi)  # has -0.0 and 1e-16 entries
+    shown = views.show_matrix(M, label="M", digits=3)
+    text = repr(shown)
+    assert text.startswith("M = [[-1.  0.  0.  0.]")
+    assert "-0." not in text and "e-" not in text
+    assert text == repr(views.show_matrix(M.copy(), label="M"))
+    with np.printoptions(precision=8, suppress=False, linewidth=20):  # session options ignored
+        assert repr(views.show_matrix(M, label="M")) == text
+    html = shown._repr_html_()
+    assert "gt-matrix" in html and "M =" in html and "-0.000" not in html
+    assert html.count("<tr>") == 4 and "-1.000" in html
+    assert repr(views.show_matrix([0.5, -1e-9, 2], label="p", digits=2)) == "p = [0.5 0.  2. ]"
+
+
+def test_show_matrices_one_row():
+    both = views.show_matrices({"V": np.eye(2), "P": 2 * np.eye(2)}, digits=1)
+    html = both._repr_html_()
+    assert "gt-matrices" in html and "V =" in html and "P =" in html
+    assert html.index("V =") < html.index("P =")
+    assert repr(both) == "V = [[1. 0.]\n     [0. 1.]]\nP = [[2. 0.]\n     [0. 2.]]"
+    with pytest.raises(ValueError, match="at least one"):
+        views.show_matrices({})
+    with pytest.raises(ValueError, match="2-D"):
+        views.show_matrix(np.zeros((2, 2, 2)))
+
+
+# -- static fallback of layout(): PNG + controls' state --------------------------
+
+def test_panel_static_html_has_png_sliders_and_matrix(plane_scene):
+    import base64
+    import re
+
+    view, ctl, yaw = _wired(plane_scene)
+    yaw.value = 30
+    shown = views.MatrixDisplay(ctl.matrix, label="M")
+    caption = views.widgets.W.HTML("<i>M (a)</i> turns first")
+    panel = views.layout(view, [yaw, shown, caption])
+    data = panel._repr_mimebundle_()
+    html = data["text/html"]
+    m = re.search(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"', html)
+    assert m and m.group(1) == data["image/png"]
+    assert base64.b64decode(m.group(1))[:8] == b"\x89PNG\r\n\x1a\n"
+    assert yaw.description in html and "<b>30</b>" in html      # slider state
+    assert shown.value in html and "<i>M (a)</i> turns first" in html
+    # deterministic once the PNG is sanitized (nbval compares text/html)
+    strip = lambda h: re.sub(r"base64,[A-Za-z0-9+/=]+", "base64,PNG", h)  # noqa: E731
+    assert strip(html) == strip(panel._repr_mimebundle_()["text/html"])
+    assert not re.search(r"0x[0-9a-fA-F]{6,}", strip(html))  # no memory addresses
+    bottom = views.layout(view, [yaw], side="bottom")._repr_mimebundle_()["text/html"]
+    assert "flex-direction:column" in bottom
+
+
+def test_controls_html_walks_boxes_and_formats_values():
+    W = views.widgets.W
+    s = W.FloatSlider(value=-0.0001, min=-1, max=1, description="t", readout_format=".2f")
+    box = W.VBox([W.HBox([s, W.Checkbox(value=True, description="on")]),
+                  W.Dropdown(options=["a", "b"], value="b", description="pick"),
+                  W.Label("a label"), W.Button(description="Go")])
+    html = views.controls_html([box])
+    assert "<b>0.00</b>" in html and "-0.00" not in html
+    assert "☑" in html and "<b>b</b>" in html and "a label" in html and "Go" in html
+
+
+def test_nbval_sanitize_file_masks_inline_png():
+    import configparser
+    import pathlib
+    import re
+
+    cfg = configparser.ConfigParser()
+    cfg.read(pathlib.Path(__file__).with_name("nbval_sanitize.cfg"))
+    html = '<img src="data:image/png;base64,iVBORw0KGgo+/AAA=" width="4">'
+    for sec in cfg.sections():
+        html = re.sub(cfg[sec]["regex"], cfg[sec]["replace"], html)
+    assert "iVBOR" not in html and 'width="4"' in html
+
+
+# -- world axes that do not hide the model -----------------------------------------
+
+def test_thin_triad_keeps_thin_shafts_at_any_scale():
+    thick, thin = models.axes_triad(3.0), models.axes_triad(3.0, thin=True)
+    # the x arrow's points off the origin and below the apex: the thinnest ring is the shaft
+    def shaft_radius(m):
+        p = np.asarray(m.points)
+        r = np.hypot(p[:, 1], p[:, 2])
+        sel = (p[:, 0] > 0.1) & (p[:, 0] < 2.999) & (r < 0.5)
+        return r[sel].min()
+    assert shaft_radius(thin) == pytest.approx(0.012, rel=0.05)
+    assert shaft_radius(thick) > 4 * shaft_radius(thin)
+    assert np.asarray(thin.points)[:, 0].max() == pytest.approx(3.0)
+
+
+def test_world_axes_origin_style_reaches_beyond_the_model(plane_scene):
+    plane_scene.add_world_axes("origin")
+    mesh = plane_scene.meshes["world"]
+    plane_r = np.linalg.norm(np.asarray(plane_scene.meshes["plane"].points), axis=1).max()
+    assert np.asarray(mesh.points)[:, 0].max() > plane_r  # x tip outside the aircraft
+    assert [a.GetInput() for a, _ in plane_scene._labels["world"]] == ["x", "y", "z"]
+    with pytest.raises(ValueError, match="style"):
+        plane_scene.add_world_axes("middle")
+
+
+def test_world_axes_corner_style_draws_in_the_corner_only(plane_scene):
+    before = decode(plane_scene.render())
+    plane_scene.add_world_axes("corner")
+    after = decode(plane_scene.render())
+    assert "world" not in plane_scene.actors  # not an actor: camera fit ignores it
+    h, w, _ = after.shape
+    diff = np.any(after != before, axis=2)
+    ys, xs = np.nonzero(diff)
+    assert len(ys) > 30                              # the triad is drawn ...
+    assert ys.min() >= h * 0.6 and xs.max() <= w * 0.45  # ... in the bottom-left corner only
+    plane_scene.orbit(d_azimuth=90)
+    turned = decode(plane_scene.render())
+    assert np.any(turned[int(h * 0.7):, : int(w * 0.4)] != after[int(h * 0.7):, : int(w * 0.4)])
+    plane_scene.remove_corner_axes()
+    plane_scene.reset_camera()
+    np.testing.assert_array_equal(decode(plane_scene.render()), before)
+
+
+# -- reveal buttons ------------------------------------------------------------------
+
+def test_reveal_runs_only_on_click_and_shows_the_result(plane_scene):
+    view, ctl, yaw = _wired(plane_scene)
+    r = views.reveal("Reveal: yaw = 90°", lambda: (setattr(yaw, "value", 90),
+                                                  views.show_matrix(ctl.matrix, "M"))[1])
+    assert not r.revealed and yaw.value == 0 and r.output.outputs == ()
+    data = r._repr_mimebundle_()
+    assert data["text/plain"] == "[button 'Reveal: yaw = 90°': click it in JupyterLab to reveal]"
+    assert "Reveal: yaw = 90°" in data["text/html"]
+    n = view.frames_pushed
+    r.button.click()
+    assert r.revealed and yaw.value == 90 and view.frames_pushed == n + 1
+    out = r.output.outputs[-1]["data"]
+    assert out["text/plain"].startswith("M = [[ 0.  0.  1.  0.]")
+    assert "gt-matrix" in out["text/html"]
+    assert "gt-matrix" in r._repr_mimebundle_()["text/html"]
+
+
+def test_reveal_error_goes_to_its_status_line():
+    r = views.reveal("Reveal", lambda: 1 / 0)
+    r.reveal()
+    assert not r.revealed and r.status.is_error and "ZeroDivisionError" in r.status.message
+
+
+def test_reveal_click_from_another_thread_runs_on_the_loop():
+    loop = asyncio.new_event_loop()
+    ran = []
+    try:
+        r = views.widgets.Reveal("Reveal", lambda: ran.append(threading.get_ident()) or "ok",
+                                 loop=loop)
+        t = threading.Thread(target=r.button.click)
+        t.start()
+        t.join()
+        assert ran == []  # scheduled, not run on the click's thread
+        loop.call_soon(loop.stop)
+        loop.run_forever()
+        assert ran == [threading.get_ident()] and r.revealed
+    finally:
+        loop.close()
+
+
+def test_fit_to_keeps_slider_extremes_in_view(plane_scene):
+    from graphics_transforms import translate
+    from graphics_transforms.views.scene import moved_corners
+
+    mesh = plane_scene.meshes["plane"]
+    ends = [translate(4, 0, 0), translate(-4, 0, 0)]
+    d = plane_scene.fit_to(moved_corners(mesh, ends))
+    assert plane_scene.camera_state["distance"] == pytest.approx(d)
+    for M in ends:  # the moved plane touches no frame edge at either end
+        plane_scene.set_matrix("plane", M)
+        img = decode(plane_scene.render())
+        bg = img[0, 0]
+        edge = np.vstack([img[0], img[-1], img[:, 0], img[:, -1]])
+        assert np.all(np.abs(edge.astype(int) - bg).sum(axis=1) < 30)
+    plane_scene.reset_camera()
+    assert plane_scene.camera_state["distance"] == pytest.approx(d)  # it is the home view
+    with pytest.raises(ValueError):
+        plane_scene.fit_to([[np.nan, 0, 0]])

@@ -27,6 +27,46 @@ Quick start (the first cells of every notebook)
     views.connect({"yaw": yaw}, update, view)       # slider -> update -> one new frame
     views.layout(view, [yaw, shown])                # the cell's last line displays it
 
+Rendered matrices in static cells, world axes, reveal buttons
+-------------------------------------------------------------
+::
+
+    views.show_matrix(M, label="M", digits=3)       # instead of print(M): last expression
+    views.show_matrices({"V": V, "P": P})           # several in one row
+
+Both show the bracketed matrix of :class:`MatrixDisplay` (HTML: aligned,
+rounded, no ``-0.000``) and have a ``text/plain`` of the rounded numpy text
+(``M = [[ 0.  0.  1.  0.] ...``, fixed print options) that nbval compares.
+
+World axes that do not hide the model (call after adding the model)::
+
+    scene.add_world_axes("corner")   # small triad in the frame's bottom-left corner,
+                                     # turns with the camera, never covers a model
+    scene.add_world_axes("origin")   # thin triad at the origin, tips and labels
+                                     # beyond every actor added so far (scale=...)
+    models.axes_triad(s, thin=True)  # the mesh itself: hairline shafts at any scale
+
+Camera that covers the sliders' ranges (nothing cut off at a slider's end)::
+
+    from graphics_transforms.views.scene import moved_corners
+    scene.fit_to(moved_corners(mesh, [translate(4, 0, 0), translate(-4, 0, 0)]))
+
+Predict-then-reveal that survives *Run All* (nothing reveals until a click)::
+
+    def answer():                    # runs on the main thread, may move sliders
+        yaw.value = 90
+        return views.show_matrix(plane.matrix, label="M")
+    views.reveal("Reveal: yaw = 90°", answer)       # last expression; .reveal() in tests
+
+Static fallback of :func:`layout` (what GitHub, nbconvert and an unexecuted
+notebook show): a ``text/html`` with the frame as an inline PNG beside the
+controls' state (slider descriptions and values, :class:`MatrixDisplay` and
+``HTML`` captions; :func:`controls_html`), plus the ``image/png`` and the
+fixed ``text/plain``. nbval compares ``text/html`` (it skips only
+``image/png``, ``image/jpeg`` and the widget-view mime), so
+``tests/nbval_sanitize.cfg`` replaces the inline PNG's base64; the rest of the
+HTML is deterministic.
+
 Design: why an ``ipywidgets.Image`` and not trame / WebGL
 ---------------------------------------------------------
 A :class:`LiveView` renders with ``pyvista.Plotter(off_screen=True)`` (VTK through
@@ -79,15 +119,19 @@ How to write a notebook cell with a live view
 - One :func:`setup` call in the first code cell; it prints nothing.
 - Build the scene, controller and sliders in one cell and end the cell with
   ``views.layout(view, controls)`` (or ``view`` alone) as its **last expression**.
-  The output then holds the live widget *and* a PNG of the current frame and a
-  fixed one-line ``text/plain``. nbval skips ``image/png`` and the widget-view
-  mime (``application/vnd.jupyter.widget-view+json``) and compares the text,
-  which is deterministic, so such a cell needs **no** ``# NBVAL_IGNORE_OUTPUT``.
+  The output then holds the live widget *and* the static fallback (a PNG of
+  the current frame, the HTML of that PNG beside the controls' state, and a
+  fixed one-line ``text/plain``). nbval skips ``image/png`` and the widget-view
+  mime (``application/vnd.jupyter.widget-view+json``) and compares the text and
+  the HTML (inline PNG sanitized), which are deterministic, so such a cell
+  needs **no** ``# NBVAL_IGNORE_OUTPUT``.
 - Do not ``print`` inside slider callbacks (that output would land in whatever
   cell ran last); show numbers with :class:`MatrixDisplay` or a widget.
 - Cells that move a slider for the reader (``yaw.value = 30``) then print
   rounded numbers are fine: the update ran synchronously before the print.
-  Print matrices with ``views.rounded(M)`` (``np.round`` plus ``-0.0 -> 0.0``):
+  Show matrices with ``views.show_matrix(M, label=...)`` as the cell's last
+  expression (rendered; rounded text for nbval); when printing, use
+  ``views.rounded(M)`` (``np.round`` plus ``-0.0 -> 0.0``):
   plain ``np.round`` prints ``-0.`` for some zeros, which nbval would flag
   when the math changes in an immaterial way.
 - Don't display ``plotter.show()`` or raw pyvista objects: their output is not
@@ -100,7 +144,8 @@ How to write a notebook cell with a live view
 DOM contract (for the browser test)
 -----------------------------------
 The live view's Image has CSS class ``gt-view3d``; the notebook's main slider
-has class ``gt-main-slider`` (:func:`main_slider`).
+has class ``gt-main-slider`` (:func:`main_slider`); a :func:`reveal` button has
+class ``gt-reveal``.
 """
 
 from __future__ import annotations
@@ -123,6 +168,12 @@ _LAZY = {
     "StatusLine": "widgets",
     "matrix_html": "widgets",
     "rounded": "widgets",
+    "show_matrix": "widgets",
+    "show_matrices": "widgets",
+    "matrix_text": "widgets",
+    "controls_html": "widgets",
+    "Reveal": "widgets",
+    "reveal": "widgets",
     "Controller": "controllers",
     "FixedAnglesController": "controllers",
     "AxisAngleController": "controllers",

@@ -153,24 +153,36 @@ def with_labels(mesh: pv.PolyData, texts, positions, colors=None) -> pv.PolyData
     return mesh
 
 
-def axes_triad(scale: float = 1.0, labels: bool = True) -> pv.PolyData:
+def axes_triad(scale: float = 1.0, labels: bool = True, thin: bool = False,
+               label_offset: float = 1.1) -> pv.PolyData:
     """x (red), y (green), z (blue) arrows of length ``scale`` from the origin.
 
     With ``labels`` the letters x, y, z sit just beyond the tips (camera-facing
-    text that moves with the triad's matrix, see :func:`with_labels`).
+    text that moves with the triad's matrix, see :func:`with_labels`), at
+    ``label_offset * scale`` from the origin.
+
+    ``thin=True`` draws hairline shafts (radius 0.012, small tips) whatever
+    the scale, for a world triad through a model: it does not cover the model
+    (default arrows grow thicker with ``scale``). Make ``scale`` longer than
+    the model so the tips and labels sit outside it, or use
+    :meth:`Scene.add_world_axes`, which does both (or draws a corner triad).
     """
     scale = float(scale)
     if not np.isfinite(scale) or scale <= 0:
         raise ValueError(f"expected a positive scale, got {scale!r}")
+    if thin:  # absolute sizes (pv.Arrow scales its radii with the length)
+        shaft, tip, tip_len = 0.012 / scale, 0.045 / scale, min(0.14 / scale, 0.3)
+    else:
+        shaft, tip, tip_len = 0.025, 0.07, 0.18
     parts = []
     for i, key in enumerate("xyz"):
         d = np.zeros(3)
         d[i] = 1.0
-        parts.append(arrow((0, 0, 0), d, key, scale=scale, shaft_radius=0.025,
-                           tip_radius=0.07, tip_length=0.18))
+        parts.append(arrow((0, 0, 0), d, key, scale=scale, shaft_radius=shaft,
+                           tip_radius=tip, tip_length=tip_len))
     mesh = _merge(parts)
     if labels:
-        with_labels(mesh, "xyz", np.eye(3) * scale * 1.1, ["x", "y", "z"])
+        with_labels(mesh, "xyz", np.eye(3) * scale * float(label_offset), ["x", "y", "z"])
     return mesh
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from ._env import default_size, ensure_setup
 
-__all__ = ["Scene", "check_matrix", "encode_png"]
+__all__ = ["Scene", "check_matrix", "encode_png", "moved_corners"]
 
 
 def check_matrix(M, name: str = "matrix") -> np.ndarray:
@@ -58,6 +58,19 @@ def encode_png(img: np.ndarray, compress_level: int = 1) -> bytes:
             + _chunk(b"IEND", b""))
 
 
+def moved_corners(mesh, matrices) -> np.ndarray:
+    """The 8 corners of ``mesh``'s bounding box under each 4x4 matrix, shape ``(8 * k, 3)``.
+
+    For :meth:`Scene.fit_to`: pass the matrices at the sliders' extremes.
+    """
+    b = np.asarray(mesh.bounds, dtype=float)
+    c = np.array([[x, y, z, 1.0] for x in b[0:2] for y in b[2:4] for z in b[4:6]])
+    out = [(c @ check_matrix(M).T)[:, :3] for M in matrices]
+    if not out:
+        raise ValueError("expected at least one matrix")
+    return np.vstack(out)
+
+
 class Scene:
     """One off-screen ``pyvista.Plotter`` and its named actors.
 
@@ -100,6 +113,7 @@ class Scene:
         self._orbit = dict(self.home)
         self._lock = threading.RLock()
         self.frames = 0
+        self._corner = None  # (renderer, actors) of a corner triad, see add_world_axes
 
     # -- actors -----------------------------------------------------------
     def add_mesh(self, mesh, name: str, matrix=None, color=None, **kwargs):
@@ -201,6 +215,108 @@ class Scene:
             self.meshes.pop(name, None)
             self.matrices.pop(name, None)
 
+    # -- world axes ---------------------------------------------------------
+    def add_world_axes(self, style: str = "corner", scale: float | None = None,
+                       labels: bool = True, name: str = "world", size: float = 0.3):
+        """Draw the world x/y/z triad so it does not hide the model.
+
+        Parameters
+        ----------
+        style : "corner" or "origin"
+            ``"corner"``: a small triad in the bottom-left corner of the frame,
+            drawn over the scene in its own viewport; it turns with the camera
+            (mouse orbit) and shows the world axes' directions, never covering
+            a model. ``"origin"``: a thin triad at the world origin (hairline
+            shafts, :func:`models.axes_triad` ``thin=True``), long enough that
+            its tips and labels sit outside every actor already added.
+        scale : float, optional
+            ``"origin"`` only: arrow length; default 1.25 × the radius of the
+            actors added so far (at least 1).
+        labels : bool
+            Letters x, y, z beyond the tips.
+        name : str
+            ``"origin"`` only: the actor's name.
+        size : float
+            ``"corner"`` only: the corner viewport's height as a fraction of the
+            frame (0.1 to 0.5).
+
+        Returns the actor (``"origin"``) or the corner renderer (``"corner"``).
+        """
+        from . import models
+
+        if style == "origin":
+            if scale is None:
+                pts = self._visible_points()
+                scale = max(1.0, 1.25 * float(np.linalg.norm(pts, axis=1).max()))
+            return self.add_mesh(models.axes_triad(float(scale), labels=labels, thin=True,
+                                                   label_offset=1.12), name=name)
+        if style != "corner":
+            raise ValueError(f"expected style 'corner' or 'origin', got {style!r}")
+        size = float(size)
+        if not (0.1 <= size <= 0.5):
+            raise ValueError(f"expected 0.1 <= size <= 0.5, got {size!r}")
+        import vtk
+
+        with self._lock:
+            self.remove_corner_axes()
+            w, h = self.size
+            ren = vtk.vtkRenderer()
+            ren.SetViewport(0.0, 0.0, size * h / w, size)
+            ren.SetLayer(1)
+            ren.InteractiveOff()
+            win = self.plotter.render_window
+            win.SetNumberOfLayers(max(2, win.GetNumberOfLayers()))
+            win.AddRenderer(ren)
+            mesh = models._merge([models.arrow((0, 0, 0), np.eye(3)[i], key, scale=1.0,
+                                               shaft_radius=0.045, tip_radius=0.11,
+                                               tip_length=0.25)
+                                  for i, key in enumerate("xyz")])
+            mapper = vtk.vtkPolyDataMapper()
+            mapper.SetInputData(mesh)
+            mapper.SetScalarModeToUseCellFieldData()
+            mapper.SelectColorArray("rgb")
+            mapper.SetColorModeToDirectScalars()
+            mapper.ScalarVisibilityOn()
+            actor = vtk.vtkActor()
+            actor.SetMapper(mapper)
+            ren.AddActor(actor)
+            made = [actor]
+            if labels:
+                for i, key in enumerate("xyz"):
+                    t = vtk.vtkBillboardTextActor3D()
+                    t.SetInput(key)
+                    p = np.zeros(3)
+                    p[i] = 1.32
+                    t.SetPosition(*p)
+                    tp = t.GetTextProperty()
+                    tp.SetFontSize(max(11, int(round(h * size / 6.5))))
+                    tp.SetColor(*(np.array(models.COLORS[key]) / 255.0))
+                    tp.BoldOn()
+                    tp.SetJustificationToCentered()
+                    tp.SetVerticalJustificationToCentered()
+                    ren.AddActor(t)
+                    made.append(t)
+            self._corner = (ren, made)
+        return ren
+
+    def remove_corner_axes(self) -> None:
+        """Remove the corner triad of :meth:`add_world_axes` (if any)."""
+        if self._corner is not None:
+            ren, _ = self._corner
+            self.plotter.render_window.RemoveRenderer(ren)
+            self._corner = None
+
+    def _apply_corner_camera(self, direction) -> None:
+        if self._corner is None:
+            return
+        ren, _ = self._corner
+        cam = ren.GetActiveCamera()
+        cam.SetFocalPoint(0.0, 0.0, 0.0)
+        cam.SetPosition(*(5.6 * direction))
+        cam.SetViewUp(0.0, 1.0, 0.0)
+        cam.SetViewAngle(30.0)
+        ren.ResetCameraClippingRange()
+
     # -- camera -----------------------------------------------------------
     def _visible_points(self) -> np.ndarray:
         chunks = []
@@ -228,6 +344,34 @@ class Scene:
             radius = 3.0
         view_angle = np.radians(self.plotter.camera.view_angle)
         return max(radius, 0.5) / np.sin(view_angle / 2) * 1.0
+
+    def fit_to(self, points=(), include_actors: bool = True, margin: float = 1.05) -> float:
+        """Set the home camera distance so ``points`` (world, shape ``(N, 3)``) stay in view.
+
+        For sliders that move a model: pass the model's points (or bounding-box
+        corners) moved to the slider ranges' ends, e.g. ``scene.fit_to(
+        views.scene.moved_corners(mesh, [translate(4, 0, 0), translate(-4, 0, 0)]))``,
+        so nothing is cut off at the ends. With ``include_actors`` the actors'
+        current points count too. Returns the distance (also the new home).
+        """
+        pts = np.asarray(points, dtype=float).reshape(-1, 3) if len(points) else np.zeros((0, 3))
+        if not np.all(np.isfinite(pts)):
+            raise ValueError("expected finite points to fit the camera to")
+        if include_actors:
+            pts = np.vstack([pts, self._visible_points()])
+        if len(pts) == 0:
+            raise ValueError("expected points to fit the camera to, got none")
+        f = self._orbit["focal_point"]
+        if f is None:
+            f = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+            self._orbit["focal_point"] = self.home["focal_point"] = f
+        radius = max(float(np.linalg.norm(pts - f, axis=1).max()), 0.5)
+        w, h = self.size
+        half_v = np.radians(self.plotter.camera.view_angle) / 2
+        half = min(half_v, np.arctan(np.tan(half_v) * w / h))  # the narrower side
+        d = float(margin) * radius / np.sin(half)
+        self._orbit["distance"] = self.home["distance"] = d
+        return d
 
     def orbit(self, azimuth: float | None = None, elevation: float | None = None,
               distance: float | None = None, d_azimuth: float = 0.0, d_elevation: float = 0.0,
@@ -270,6 +414,7 @@ class Scene:
         cam.position = tuple(f + offset)
         cam.up = (0.0, 1.0, 0.0)
         self.plotter.renderer.ResetCameraClippingRange()
+        self._apply_corner_camera(offset / np.linalg.norm(offset))
 
     @property
     def camera_state(self) -> dict:

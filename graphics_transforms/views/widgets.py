@@ -7,6 +7,7 @@ Thin on purpose: the math lives in controllers and the core, the wiring in
 from __future__ import annotations
 
 import html
+from collections.abc import Mapping
 
 import ipywidgets as W
 import numpy as np
@@ -16,6 +17,8 @@ from ._env import environment
 __all__ = [
     "AngleSlider", "angle_slider", "main_slider", "MatrixDisplay", "matrix_html",
     "StatusLine", "Panel", "layout", "rounded", "MAIN_SLIDER_CLASS", "VIEW_CLASS",
+    "ShownMatrix", "ShownMatrices", "show_matrix", "show_matrices", "matrix_text",
+    "controls_html", "Reveal", "reveal",
 ]
 
 #: CSS class of the live view's Image (DOM contract with the browser test).
@@ -93,6 +96,100 @@ def matrix_html(M, digits: int = 3, label: str | None = None) -> str:
     return f'<div class="gt-matrix" style="display:flex;align-items:center">{head}{table}</div>'
 
 
+def matrix_text(M, digits: int = 3, label: str | None = None) -> str:
+    """``M`` rounded to ``digits`` as numpy prints it (no ``-0.``), after ``label =``.
+
+    Fixed print options (not the session's ``np.set_printoptions``), so the
+    text is the same everywhere: it is what nbval compares.
+    """
+    a = np.asarray(M, dtype=float)
+    if a.ndim not in (1, 2):
+        raise ValueError(f"expected a vector or a 2-D matrix, got shape {a.shape}")
+    body = np.array2string(rounded(a, digits), precision=int(digits), suppress_small=True,
+                           floatmode="maxprec", max_line_width=200, separator=" ",
+                           threshold=10_000, legacy=False)
+    if not label:
+        return body
+    pad = " " * (len(label) + 3)
+    return f"{label} = " + body.replace("\n", "\n" + pad)
+
+
+class ShownMatrix:
+    """A matrix shown in a static cell: rendered HTML, rounded text for nbval.
+
+    Made by :func:`show_matrix`. In JupyterLab / GitHub / nbconvert it shows
+    as the bracketed matrix of :class:`MatrixDisplay` (aligned columns, no
+    ``-0.000``); its ``text/plain`` (``repr``) is :func:`matrix_text`, which is
+    deterministic, so nbval compares it safely.
+    """
+
+    def __init__(self, M, label: str | None = "M", digits: int = 3):
+        a = np.array(M, dtype=float)
+        if a.ndim not in (1, 2):
+            raise ValueError(f"expected a vector or a 2-D matrix, got shape {a.shape}")
+        self.matrix = a
+        self.label = label
+        self.digits = int(digits)
+
+    def _repr_html_(self) -> str:
+        return matrix_html(self.matrix, self.digits, self.label)
+
+    def __repr__(self) -> str:
+        return matrix_text(self.matrix, self.digits, self.label)
+
+
+class ShownMatrices:
+    """Several :class:`ShownMatrix` in one row (HTML); one after the other (text)."""
+
+    def __init__(self, items):
+        self.items = list(items)
+
+    def _repr_html_(self) -> str:
+        cells = "".join(f'<div style="margin-right:28px">{m._repr_html_()}</div>'
+                        for m in self.items)
+        return (f'<div class="gt-matrices" style="display:flex;flex-wrap:wrap;'
+                f'align-items:center">{cells}</div>')
+
+    def __repr__(self) -> str:
+        return "\n".join(repr(m) for m in self.items)
+
+
+def show_matrix(M, label: str | None = "M", digits: int = 3) -> ShownMatrix:
+    """Show ``M`` as a rendered matrix; make it the **last expression** of a cell.
+
+    Use it instead of ``print(M)`` in static cells::
+
+        views.show_matrix(plane.matrix, label="M")          # rendered, rounded to 3
+        views.show_matrix(p, label="p'", digits=2)          # a vector shows as a column
+
+    The HTML is what a reader sees; the ``text/plain`` nbval compares is the
+    rounded numpy text (``label = [[...]]``, never ``-0.``).
+    """
+    return ShownMatrix(M, label, digits)
+
+
+def show_matrices(matrices, digits: int = 3) -> ShownMatrices:
+    """Several matrices in one row: ``views.show_matrices({"V": V, "P": P})``.
+
+    ``matrices`` is a dict ``label -> matrix`` (or a list of ``(label, M)``
+    pairs or of :class:`ShownMatrix`); ``digits`` applies to all of them.
+    """
+    if isinstance(matrices, Mapping):
+        pairs = list(matrices.items())
+    else:
+        pairs = list(matrices)
+    items = []
+    for p in pairs:
+        if isinstance(p, ShownMatrix):
+            items.append(p)
+        else:
+            label, M = p
+            items.append(ShownMatrix(M, label, digits))
+    if not items:
+        raise ValueError("expected at least one matrix, got none")
+    return ShownMatrices(items)
+
+
 class MatrixDisplay(W.HTML):
     """An HTML widget showing a matrix, updated in place: ``display.matrix = M``."""
 
@@ -138,19 +235,116 @@ class StatusLine(W.HTML):
         self.value = ""
 
 
-class Panel(W.Box):
-    """The live view beside its controls; displays as widget + PNG + fixed text.
+def _fmt_value(w) -> str:
+    v = w.value
+    fmt = getattr(w, "readout_format", None)
+    if isinstance(v, (tuple, list)):
+        return " – ".join(_fmt_scalar(x, fmt) for x in v)
+    return _fmt_scalar(v, fmt)
 
-    Its ``_repr_mimebundle_`` adds an ``image/png`` of the current frame (what
-    GitHub, nbconvert and an unexecuted notebook show) and a deterministic
-    ``text/plain`` (what nbval compares) to the widget-view mime. Without a
-    frontend (``environment()["mode"] == "static"``) only the PNG and the text
-    are emitted.
+
+def _fmt_scalar(v, fmt) -> str:
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.number)):
+        return html.escape(str(v))
+    try:
+        s = format(v, fmt) if fmt else (f"{v:g}" if isinstance(v, float) else str(v))
+    except (TypeError, ValueError):
+        s = str(v)
+    try:
+        if float(s) == 0.0:
+            s = s.lstrip("-")  # no "-0"
+    except ValueError:
+        pass
+    return html.escape(s)
+
+
+def _bar(w) -> str:
+    try:
+        lo, hi, v = float(w.min), float(w.max), w.value
+        v = float(v[0] if isinstance(v, (tuple, list)) else v)
+        frac = 0.0 if hi <= lo else min(max((v - lo) / (hi - lo), 0.0), 1.0)
+    except (AttributeError, TypeError, ValueError):
+        return ""
+    return ('<span style="display:inline-block;width:110px;height:6px;background:#d8d8dc;'
+            'border-radius:3px;vertical-align:middle;margin:0 8px">'
+            f'<span style="display:inline-block;width:{100 * frac:.0f}%;height:6px;'
+            'background:#1976d2;border-radius:3px;vertical-align:top"></span></span>')
+
+
+def _row(desc: str, value_html: str, bar: str = "") -> str:
+    return ('<div class="gt-static-control" style="font-size:13px;line-height:1.9;'
+            'white-space:nowrap">'
+            f'<span style="display:inline-block;min-width:70px">{html.escape(desc)}</span>'
+            f'{bar}<b>{value_html}</b></div>')
+
+
+def controls_html(controls) -> str:
+    """Static HTML of widgets' current state (no kernel needed to read it).
+
+    Sliders show as ``description ▬▬ value``; :class:`MatrixDisplay`, ``HTML``
+    and ``Label`` widgets as their content; boxes are walked; a ``Button`` as
+    its label; an ``Output`` as its HTML / text outputs. Used by the static
+    fallback of :func:`layout` (what GitHub / nbconvert / an unexecuted
+    notebook show). Deterministic: same state, same text.
+    """
+    out = []
+    for w in controls:
+        out.append(_widget_html(w))
+    return "".join(out)
+
+
+def _widget_html(w) -> str:
+    if isinstance(w, (W.HTML, W.HTMLMath)):
+        return f"<div>{w.value}</div>" if w.value else ""
+    if isinstance(w, W.Label):
+        return f"<div>{html.escape(w.value)}</div>" if w.value else ""
+    if isinstance(w, W.Box):
+        inner = "".join(_widget_html(c) for c in w.children)
+        row = isinstance(w, W.HBox)
+        style = "display:flex;flex-direction:row;align-items:center;gap:10px" if row else ""
+        return f'<div style="{style}">{inner}</div>' if inner else ""
+    if isinstance(w, W.Button):
+        return ('<div><span style="display:inline-block;padding:2px 10px;border:1px solid #999;'
+                'border-radius:3px;background:#eee;color:#555;font-size:13px">'
+                f'{html.escape(w.description)}</span></div>')
+    if isinstance(w, W.Output):
+        parts = []
+        for o in w.outputs:
+            d = o.get("data", {}) if isinstance(o, dict) else {}
+            if "text/html" in d:
+                parts.append(d["text/html"])
+            elif "text/plain" in d:
+                parts.append(f"<pre>{html.escape(d['text/plain'])}</pre>")
+            elif isinstance(o, dict) and "text" in o:
+                parts.append(f"<pre>{html.escape(o['text'])}</pre>")
+        return f"<div>{''.join(parts)}</div>" if parts else ""
+    if isinstance(w, (W.Checkbox, W.ToggleButton)):
+        return _row(w.description, "☑" if w.value else "☐")
+    if hasattr(w, "label") and hasattr(w, "options"):  # Dropdown, RadioButtons, ...
+        return _row(getattr(w, "description", ""), html.escape(str(w.label)))
+    if hasattr(w, "value") and not isinstance(w, W.Image):
+        bar = _bar(w) if hasattr(w, "min") and hasattr(w, "max") else ""
+        return _row(getattr(w, "description", "") or "", _fmt_value(w), bar)
+    return ""
+
+
+class Panel(W.Box):
+    """The live view beside its controls; displays as widget + static fallback.
+
+    Its ``_repr_mimebundle_`` adds to the widget-view mime a static fallback
+    for everything that shows no widget (GitHub, nbconvert, an unexecuted
+    notebook): an ``image/png`` of the current frame, a ``text/html`` with
+    that PNG inline beside the controls' state (slider descriptions and
+    values, matrices, captions; :func:`controls_html`) and a deterministic
+    ``text/plain`` (what nbval compares; nbval also compares ``text/html``, so
+    its sanitize file replaces the inline PNG's base64). Without a frontend
+    (``environment()["mode"] == "static"``) only the fallback is emitted.
     """
 
     def __init__(self, view, children, **kwargs):
         super().__init__(children=children, **kwargs)
         self._gt_view = view
+        self._gt_side = "right"
         self.add_class("gt-panel")
 
     def text(self) -> str:
@@ -158,6 +352,21 @@ class Panel(W.Box):
         n = len(self._gt_controls) if hasattr(self, "_gt_controls") else 0
         return (f"[3D view {w}×{h} with {n} control(s): run the notebook in "
                 "JupyterLab to move it; the picture shows the current pose]")
+
+    def static_html(self, png_b64: str | None = None) -> str:
+        """The fallback: the frame as an inline PNG and the controls' state beside it."""
+        w, h = self._gt_view.scene.size
+        png_b64 = self._gt_view.png_base64() if png_b64 is None else png_b64
+        img = (f'<img src="data:image/png;base64,{png_b64}" width="{w}" height="{h}" '
+               f'alt="3D view {w}x{h} (still picture of the current pose)" '
+               'style="flex:0 0 auto">')
+        controls = controls_html(getattr(self, "_gt_controls", ()))
+        row = self._gt_side == "right"
+        box = ("display:flex;flex-direction:row;align-items:flex-start" if row
+               else "display:flex;flex-direction:column;align-items:flex-start")
+        pad = "padding:0 0 0 12px" if row else "padding:6px 0 0 0"
+        col = f'<div style="{pad}">{controls}</div>' if controls else ""
+        return f'<div class="gt-static-panel" style="{box}">{img}{col}</div>'
 
     def _repr_mimebundle_(self, **kwargs):
         if environment()["mode"] == "live":
@@ -167,7 +376,9 @@ class Panel(W.Box):
             data = dict(data)
         else:
             data = {}
-        data["image/png"] = self._gt_view.png_base64()
+        png = self._gt_view.png_base64()
+        data["image/png"] = png
+        data["text/html"] = self.static_html(png)
         data["text/plain"] = self.text()
         return data
 
@@ -189,4 +400,118 @@ def layout(view, controls=(), side: str = "right", width: str = CONTROL_WIDTH) -
                           align_items="flex-start")
     panel = Panel(view, [left, col] if controls else [left], layout=box_layout)
     panel._gt_controls = controls
+    panel._gt_side = side
     return panel
+
+
+class Reveal(W.VBox):
+    """A button that runs ``action`` and shows what it returns: predict, then click.
+
+    Made by :func:`reveal`. Run All does **not** reveal anything (nobody
+    clicks), so a predict-then-reveal survives *Run → Run All Cells*. The
+    click may arrive on JupyterLab's widget subshell thread; the action then
+    runs on the main thread (like :func:`connect`), so it may move sliders
+    of a live view. :meth:`reveal` runs it at once (tests, nbval).
+
+    Attributes
+    ----------
+    button : ipywidgets.Button   (CSS class ``gt-reveal``)
+    output : ipywidgets.Output   what the action returned, displayed
+    revealed : bool
+    """
+
+    def __init__(self, description: str, action, loop=None, **kwargs):
+        import threading
+
+        from .live import _main_loop
+
+        if not callable(action):
+            raise ValueError(f"expected a callable action, got {action!r}")
+        self.button = W.Button(description=str(description), icon="eye",
+                               layout=W.Layout(width="auto"))
+        self.button.add_class("gt-reveal")
+        self.output = W.Output()
+        self.status = StatusLine()
+        super().__init__(children=[self.button, self.output, self.status], **kwargs)
+        self._action = action
+        self._thread = threading.get_ident()
+        self._loop = _main_loop(loop)
+        self.revealed = False
+        self.button.on_click(self._clicked)
+
+    def _clicked(self, _button=None) -> None:
+        import threading
+
+        if threading.get_ident() == self._thread or self._loop is None:
+            self.reveal()
+        else:
+            self._loop.call_soon_threadsafe(self.reveal)
+
+    def reveal(self) -> None:
+        """Run the action now and show its result (a list shows item by item)."""
+        from .live import report_error
+
+        try:
+            result = self._action()
+        except Exception as exc:
+            report_error(exc, self.status, "reveal")
+            return
+        self.status.clear()
+        items = result if isinstance(result, (list, tuple)) else [result]
+        self.output.outputs = ()
+        for item in items:
+            if item is None:
+                continue
+            if isinstance(item, str):
+                item = _Text(item)
+            self.output.append_display_data(item)
+        self.revealed = True
+
+    def text(self) -> str:
+        return f"[button {self.button.description!r}: click it in JupyterLab to reveal]"
+
+    def _repr_mimebundle_(self, **kwargs):
+        if environment()["mode"] == "live":
+            data = super()._repr_mimebundle_(**kwargs) or {}
+            if isinstance(data, tuple):
+                data = data[0]
+            data = dict(data)
+        else:
+            data = {}
+        data["text/html"] = (
+            f'<div class="gt-static-reveal">{controls_html([self.button, self.output])}'
+            + ("" if self.revealed else
+               '<div style="color:#666;font-size:12px">(run the notebook and click the button '
+               'to reveal)</div>')
+            + "</div>")
+        data["text/plain"] = self.text()
+        return data
+
+
+class _Text:
+    """A plain string shown as text (and as escaped HTML)."""
+
+    def __init__(self, s: str):
+        self.s = s
+
+    def _repr_html_(self) -> str:
+        return f'<div style="margin:4px 0">{html.escape(self.s)}</div>'
+
+    def __repr__(self) -> str:
+        return self.s
+
+
+def reveal(description: str, action, loop=None) -> Reveal:
+    """A :class:`Reveal` button: ``action()`` runs on click and its result is shown.
+
+    ``action`` returns something displayable (a :func:`show_matrix`, a
+    string, a list of them) or ``None``; it may move sliders, and then the
+    live view follows. Make the button the last expression of the cell::
+
+        def answer():
+            yaw.value, pitch.value, roll.value = 90, 0, 0   # the view above turns
+            return views.show_matrix(plane.matrix, label="M")
+
+        views.reveal("Reveal: yaw = 90°", answer)
+    """
+    return Reveal(description, action, loop=loop)
