@@ -340,3 +340,184 @@ def test_ray_cast_depth_and_picture(demo):
     assert sp.depth_picture(t, demo["ctl"].size)._repr_png_()[:4] == b"\x89PNG"
     with pytest.raises(ValueError, match="scale"):
         sp.ray_cast_depth(demo["ctl"], scale=0)
+
+
+# ----------------------------------------------------------------------------- SpacesDemo (fix round)
+@pytest.fixture(scope="module")
+def spaces_demo():
+    from graphics_transforms import views
+
+    views.setup(size=(440, 330))
+    mesh = views.models.aircraft()
+    verts, faces, rgb = sp.mesh_arrays(mesh)
+    model = gt.translate(0, 0.5, 0) @ gt.rotate_y(np.radians(70))
+    ctl = sp.SpacesController(verts, faces, model=model, size=(256, 192), eye=(3.5, 2.5, 5.5),
+                              coi=(0, 0.3, 0), fov=np.radians(45), near=1.5, far=10.0,
+                              pixel=(100, 96), parts=sp.aircraft_parts(mesh))
+    return sp.SpacesDemo(mesh, rgb, ctl, azimuth=70, elevation=25, distance=22,
+                         focal_point=(1, 0.5, 0))
+
+
+def _restore(demo, saved):
+    for k, v in saved.items():
+        demo.controls[k].value = v
+    assert demo.ctl.note == ""
+
+
+def test_demo_near_beyond_far_shows_the_near_far_note_and_moves_nothing(spaces_demo):
+    from graphics_transforms.views import live
+
+    live.ERRORS.clear()
+    d, c = spaces_demo, spaces_demo.controls
+    saved = {k: w.value for k, w in c.items()}
+    try:
+        # the reviewer's path: every slider to an end, then near up to 10 (= far)
+        for k in ("eye_x", "eye_y", "eye_z", "coi_x", "coi_y", "coi_z"):
+            c[k].value = c[k].min
+        c["fov"].value = c["fov"].min
+        for near in np.arange(c["near"].value, c["near"].max + 1e-9, c["near"].step):
+            c["near"].value = float(near)  # includes 9.999999999999998-like float noise
+        for v in (10.0, 0.1 + 99 * 0.1):  # the value a browser slider sends at its end
+            c["near"].value = v
+            msg = d.note.message
+            assert "near < far" in msg and "ray direction" not in msg, msg
+            assert not d.note.is_error and "\u26a0" not in d.note.value  # a note, not an error
+        c["far"].value = c["far"].min  # far down to 1 with near at 10
+        assert "near < far" in d.note.message and not d.note.is_error
+        # the pictures keep the last valid camera: nothing was redrawn from an invalid state
+        assert not live.ERRORS
+        np.testing.assert_allclose(d.ctl.view, gt.view_matrix(d.ctl.eye, d.ctl.coi))
+        assert d.ctl.params["near"] < d.ctl.params["far"]
+        np.testing.assert_allclose(d.scene.matrix("camera")[:3, 3], d.ctl.eye)
+    finally:
+        _restore(d, saved)
+
+
+def test_demo_invalid_state_leaves_scene_and_pictures_untouched(spaces_demo):
+    d, c = spaces_demo, spaces_demo.controls
+    saved = {k: w.value for k, w in c.items()}
+    try:
+        c["near"].value = 9.5  # valid: near 9.5 < far 10
+        assert d.ctl.note == ""
+        frames, png = d.view.frames_pushed, d.panel.png()
+        cam = d.scene.matrix("camera").copy()
+        c["near"].value = 10.0
+        assert "near < far" in d.note.message
+        np.testing.assert_allclose(d.scene.matrix("camera"), cam)
+        assert d.panel.png() == png
+        assert d.view.frames_pushed >= frames  # a redraw of the same state is harmless
+    finally:
+        _restore(d, saved)
+
+
+def test_demo_every_slider_end_to_end_never_shows_a_warning(spaces_demo):
+    # the browser test counts a status line with a warning sign as an error
+    from graphics_transforms.views import live
+
+    live.ERRORS.clear()
+    d, c = spaces_demo, spaces_demo.controls
+    saved = {k: w.value for k, w in c.items()}
+    try:
+        for name, w in c.items():
+            values = [v for _, v in w.options] if name == "up" else [w.max, w.min]
+            for v in values:
+                w.value = v
+                assert "\u26a0" not in d.note.value and "\u26a0" not in d.view.status.value, (name, v)
+                assert not live.ERRORS, (name, v, live.ERRORS)
+                _assert_scene_finite(d.scene)
+    finally:
+        _restore(d, saved)
+
+
+def test_controller_rejects_near_equal_far_up_to_float_noise():
+    verts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    ctl = sp.SpacesController(verts, [[0, 1, 2]], eye=(0, 0, 5), coi=(0, 0, 0), near=1, far=10)
+    assert not ctl.set(near=0.1 + 99 * 0.1, far=10.0)
+    assert "near < far" in ctl.note
+    assert ctl.params["near"] == 1.0
+    assert ctl.set(near=9.9, far=10.0) and ctl.note == ""
+
+
+def test_closeup_has_its_own_camera_and_follows_the_sliders(spaces_demo):
+    d = spaces_demo
+    home = dict(d.scene._orbit)
+    close = d.closeup(azimuth=-30, elevation=45, distance=12.5)
+    assert close.scene is not d.scene
+    close.scene.orbit(azimuth=10, elevation=20, distance=8)
+    assert d.scene._orbit["azimuth"] == home["azimuth"]  # the demo's view is not turned
+    assert d.scene._orbit["distance"] == home["distance"]
+    saved = d.controls["eye_x"].value
+    try:
+        before = close.frames_pushed
+        d.controls["eye_x"].value = saved - 1.0
+        np.testing.assert_allclose(close.scene.matrix("camera")[:3, 3], d.ctl.eye, atol=1e-9)
+        assert close.frames_pushed > before
+    finally:
+        d.controls["eye_x"].value = saved
+
+
+def test_snapshot_keeps_the_moment(spaces_demo):
+    d = spaces_demo
+    snap = d.snapshot()
+    bundle = snap._repr_mimebundle_()
+    assert bundle["text/plain"] == f"[snapshot of the demo: {d.note.message}]"
+    assert "data:image/png;base64," in bundle["text/html"]
+    assert bundle["image/png"]
+
+
+def test_summary_names_the_part_hit(spaces_demo):
+    d = spaces_demo
+    assert d.ctl.params["pixel"] == (100, 96)
+    # the wing on the left of the picture is the aircraft's right wing (-x)
+    assert "the right wing (−x)" in d.ctl.summary()
+    assert d.ctl.ray["hit"].point[0] < 0
+    assert "triangle" not in d.ctl.summary()
+    nose = d.ctl.trace(d.ctl.vertices[np.argmax(d.ctl.vertices[:, 2])])["pixel"]
+    saved = d.controls["px"].value, d.controls["py"].value
+    try:
+        d.controls["px"].value, d.controls["py"].value = int(nose[0]) - 2, int(nose[1])
+        assert d.ctl.hit_part() in ("the nose cone", "the fuselage")
+    finally:
+        d.controls["px"].value, d.controls["py"].value = saved
+
+
+def test_aircraft_parts_cover_every_face():
+    from graphics_transforms import views
+
+    mesh = views.models.aircraft()
+    parts = sp.aircraft_parts(mesh)
+    assert len(parts) == len(sp.mesh_arrays(mesh)[1])
+    assert {"the fuselage", "the nose cone", "the wing", "the tailplane", "the tail fin",
+            "the left wing tip (+x)", "the right wing tip (−x)"} <= set(parts)
+    assert "the aircraft" not in parts
+
+
+def test_image_panel_scale_and_side_by_side(spaces_demo):
+    w, h = spaces_demo.panel.png_size
+    assert w > 2 * 1.5 * 256 and h > 1.5 * 192 and h < 1.5 * 192 + 120  # side by side, 1.5x
+    ticks = spaces_demo.panel.axes[0].get_xticklabels()
+    assert ticks and ticks[0].get_fontsize() >= 7  # points; 1.5x the dpi: about 12 screen px
+
+
+def test_demo_static_fallback_has_the_controls_state_and_image_space(spaces_demo):
+    bundle = spaces_demo._repr_mimebundle_()
+    html = bundle["text/html"]
+    assert "EYE x" in html and "near" in html and html.count("data:image/png;base64,") == 2
+    assert bundle["text/plain"].startswith("[3D view 440×330 with 12 control(s)")
+
+
+def test_show_aligns_long_labels(capsys):
+    sp.show("origin (world)", [1, 2, 3])
+    sp.show("direction (world)", [-0.0, 1, 2])
+    a, b = capsys.readouterr().out.splitlines()
+    assert a.index("=") == b.index("=") and "-0." not in b
+
+
+def test_checkers_name_the_reversed_w_and_the_unchanged_direction():
+    eye, coi = np.array([-4.0, 2.0, 3.0]), np.array([1.0, 0.0, -1.0])
+    u, v, w = gt.camera_frame(eye, coi)
+    assert "w is reversed" in sp.check_camera_frame((u, v, -w), eye, coi).message
+    assert "EYE − COI" in sp.check_camera_frame((-u, -v, -w), eye, coi).message
+    M3 = gt.translate(1.0, 0.0, -2.0) @ gt.rotate_y(np.radians(40)) @ gt.scale(1.0, 1.0, 2.0)
+    d = np.array([0.0, -0.6, -0.8])
+    assert "unchanged" in sp.check_object_direction(d, M3, d).message

@@ -40,6 +40,11 @@ __all__ = [
     "spaces_controls",
     "control_columns",
     "mesh_arrays",
+    "aircraft_parts",
+    "show",
+    "SpacesDemo",
+    "Snapshot",
+    "show_note",
     "visible_polygons",
     "pipeline_diagram",
     "Picture",
@@ -70,6 +75,57 @@ def mesh_arrays(mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.asarray(m.points, dtype=float), faces, rgb
 
 
+def aircraft_parts(mesh) -> list[str]:
+    """A name for each triangle of :func:`~graphics_transforms.views.models.aircraft`.
+
+    From the face colours and, for the blue faces, where they sit in object
+    space: the wing's two halves and the tailplane. With the nose on +z and up
+    +y, **+x is the aircraft's left** (port, red tip) and −x its right
+    (starboard, green tip). The main wing is one box whose triangles span both
+    halves, so its faces are called ``"the wing"``;
+    :meth:`SpacesController.hit_part` adds the side from the hit point
+    (``"the right wing (−x)"``).
+    """
+    from .models import COLORS
+
+    verts, faces, rgb = mesh_arrays(mesh)
+    centre = verts[faces].mean(axis=1)
+    s = max(float(verts[:, 2].max()) / 1.6, 1e-9)  # aircraft(length): the nose tip is at z = 1.6 s
+    names = {COLORS["body"]: "the fuselage", COLORS["nose"]: "the nose cone",
+             (40, 40, 60): "the cockpit", COLORS["tail"]: "the tail fin",
+             COLORS["port"]: "the left wing tip (+x)", COLORS["starboard"]: "the right wing tip (−x)"}
+    out = []
+    for c, (x, _, z) in zip(map(tuple, rgb.tolist()), centre):
+        if c in names:
+            out.append(names[c])
+        elif c == COLORS["wing"]:
+            # one box spans both halves: the side comes from the hit point (SpacesController.hit_part)
+            out.append("the tailplane" if z < -0.6 * s else "the wing")
+        else:
+            out.append("the aircraft")
+    return out
+
+
+def show(name: str, a, width: int = 18) -> None:
+    """Print ``name = array`` rounded to 3 decimals, without ``-0.``, names right-aligned."""
+    print(f"{name:>{width}} =", np.round(np.asarray(a, dtype=float), 3) + 0.0)
+
+
+def show_note(status, message: str) -> None:
+    """Put ``message`` on a ``views.StatusLine`` as a note (amber, no ⚠: not an error).
+
+    For slider positions the demo refuses on purpose (near ≥ far, EYE on COI,
+    the camera's gimbal lock): the pictures keep the last valid camera and the
+    line says why.
+    """
+    import html
+
+    status.is_error = False
+    status.message = message
+    status.value = (f'<span style="color:#8a5300">&#9758; not a valid camera: {html.escape(message)}'
+                    " (the pictures keep the last valid one)</span>")
+
+
 def _vec3(v, name) -> tuple[float, float, float]:
     a = np.asarray(v, dtype=float).ravel()
     if a.shape != (3,) or not np.all(np.isfinite(a)):
@@ -97,6 +153,9 @@ class SpacesController:
     pixel : (int, int), optional
         Column and row of the picked pixel (default: the centre); the ray goes
         through its centre ``(col + 0.5, row + 0.5)``.
+    parts : sequence of str, optional
+        A name for each face (e.g. from :func:`aircraft_parts`); :meth:`summary`
+        then names the part the picked pixel's ray hits.
 
     Attributes
     ----------
@@ -119,7 +178,7 @@ class SpacesController:
 
     def __init__(self, vertices, faces, model=None, size=(320, 240), eye=(6.0, 4.0, 9.0),
                  coi=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0), fov=np.radians(40.0), near=2.0,
-                 far=16.0, pixel=None):
+                 far=16.0, pixel=None, parts=None):
         self.vertices = np.asarray(vertices, dtype=float)
         self.faces = np.asarray(faces, dtype=np.int64)
         self.model = np.eye(4) if model is None else np.asarray(model, dtype=float)
@@ -128,6 +187,10 @@ class SpacesController:
             raise ValueError(f"expected a positive image size, got {size!r}")
         self.size = (w, h)
         self.model_inv = np.linalg.inv(self.model)
+        self.parts = None if parts is None else [str(p) for p in parts]
+        if self.parts is not None and len(self.parts) != len(self.faces):
+            raise ValueError(f"expected one part name per face ({len(self.faces)}), "
+                             f"got {len(self.parts)}")
         self.world_vertices = _t.transform_points(self.model, self.vertices)
         self.note = ""
         self.params: dict = {}
@@ -153,7 +216,9 @@ class SpacesController:
             elif key == "up":
                 new["up"] = _vec3(value, key)
             elif key in ("fov", "near", "far"):
-                new[key] = float(value)
+                # a slider's float noise (0.1 + 99 * 0.1 = 9.999999999999998) must not make
+                # near = far = 10 look valid
+                new[key] = round(float(value), 9)
             elif key == "pixel":
                 pix = [int(round(float(value[0]))), int(round(float(value[1])))]
             elif key[:4] in ("eye_", "coi_") and key[4:] in ("x", "y", "z"):
@@ -176,6 +241,9 @@ class SpacesController:
         return True
 
     def _compute(self, s: dict) -> dict:
+        near, far = s["near"], s["far"]
+        if np.isfinite(near) and np.isfinite(far) and 0 < near < far and far - near < 1e-6 * far:
+            raise ValueError(f"expected 0 < near < far, got near = {near:.6g}, far = {far:.6g}")
         V = _pl.view_matrix(s["eye"], s["coi"], s["up"])  # raises on the degenerate cases
         P = _pl.perspective_matrix(s["fov"], self.size[0] / self.size[1], s["near"], s["far"])
         Wv = _pl.viewport_matrix(*self.size)
@@ -217,12 +285,29 @@ class SpacesController:
                 "pixel": pr.pixels, "depth": pr.depth, "in_front": bool(pr.in_front),
                 "in_frustum": bool(pr.in_frustum)}
 
+    def hit_part(self) -> str | None:
+        """Name of the part the picked pixel's ray hits (``None``: a miss or no part names)."""
+        hit = self.ray["hit"]
+        if not hit:
+            return None
+        if self.parts is None:
+            return "the object"
+        name = self.parts[int(hit.triangle)]
+        if name == "the wing":  # +x is the aircraft's left (nose +z, up +y)
+            name = "the left wing (+x)" if hit.point[0] > 0 else "the right wing (−x)"
+        return name
+
     def summary(self) -> str:
         """One line about the camera and the picked pixel's ray (for a status line)."""
         hit = self.ray["hit"]
         px, py = self.params["pixel"]
-        what = (f"hits triangle {int(hit.triangle)} at t = {float(hit.t):.2f}" if hit
-                else "misses the aircraft")
+        if hit:
+            x, y, z = np.round(self.ray["hit_world"], 2) + 0.0
+            dist = float(np.linalg.norm(self.ray["hit_world"] - self.eye))
+            what = (f"hits {self.hit_part()} {dist:.2f} from the eye, at world point "
+                    f"({x:g}, {y:g}, {z:g})")
+        else:
+            what = "misses the aircraft"
         if hit:
             depth = -float(_t.transform_points(self.view, self.ray["hit_world"])[2])
             if not self.params["near"] <= depth <= self.params["far"]:
@@ -289,7 +374,8 @@ class WorldActors:
         self.scene, self.ctl, self.pv, self.models = scene, controller, pv, models
         self._shape = None
         scene.add_mesh(mesh, name="plane", matrix=controller.model)
-        scene.add_mesh(models.axes_triad(1.5), name="world_axes")
+        # thin world axes, tips and labels beyond the object (they would cover it otherwise)
+        scene.add_world_axes("origin", name="world_axes")
         s = float(frame_scale)
         cam = [models.arrow((0, 0, 0), (s, 0, 0), "x"), models.arrow((0, 0, 0), (0, s, 0), "y"),
                models.arrow((0, 0, 0), (0, 0, -s), "z"),  # w = view direction = eye-space -z
@@ -420,6 +506,21 @@ class ImagePanel:
     :class:`CameraRender` image on the same pixel axes. The picked pixel is
     marked on both.
 
+    Parameters
+    ----------
+    controller : SpacesController
+    rgb : array_like, shape (F, 3)
+        Face colours (uint8).
+    render : CameraRender, optional
+        pyvista's picture beside the package's (omitted: one picture).
+    dpi : int
+        Figure resolution at ``scale = 1``: one image pixel is one screen pixel.
+    stacked : bool
+        The two pictures one above the other (True) or side by side (False).
+    scale : float
+        Screen pixels per image pixel; titles and tick labels grow with it
+        (1.5: a 256×192 image drawn 384×288 with about 12 px tick labels).
+
     Attributes
     ----------
     widget : ipywidgets.Image
@@ -427,7 +528,9 @@ class ImagePanel:
     """
 
     def __init__(self, controller: SpacesController, rgb, render: CameraRender | None = None,
-                 dpi: int = 80, stacked: bool = True):
+                 dpi: int = 80, stacked: bool = True, scale: float = 1.0):
+        if not (np.isfinite(scale) and 0.25 <= scale <= 4):
+            raise ValueError(f"expected 0.25 <= scale <= 4, got {scale!r}")
         self.ctl, self.render = controller, render
         self.rgb = np.asarray(rgb, dtype=float)
         w, h = controller.size
@@ -436,7 +539,7 @@ class ImagePanel:
         left, right, top, bottom = 0.42, 0.22, 0.26, 0.22
         cell_w, cell_h = left + w / dpi + right, top + h / dpi + bottom
         fw, fh = (cell_w, n * cell_h) if stacked else (n * cell_w, cell_h)
-        self.fig = _new_figure(fw, fh, dpi)
+        self.fig = _new_figure(fw, fh, dpi * scale)  # inches fixed: pixels and fonts scale
         self.axes = []
         for i in range(n):
             x0 = (0 if stacked else i * cell_w) + left
@@ -460,8 +563,8 @@ class ImagePanel:
             ax.set_aspect("equal")
             ax.set_facecolor("white")
             ax.grid(False)
-            ax.set_xticks([0, w // 2, w])
-            ax.set_yticks([0, h // 2, h])
+            ax.set_xticks(np.linspace(0, w, 5).round().astype(int))
+            ax.set_yticks(np.linspace(0, h, 5 if h >= 128 else 3).round().astype(int))
             ax.tick_params(labelsize=7, length=2, pad=1)
             for colour, mew in (("white", 4.0), ("crimson", 1.8)):  # a haloed cross
                 self.marks.append((ax, ax.plot([], [], "+", color=colour, ms=16, mew=mew,
@@ -603,9 +706,8 @@ def spaces_controls(ctl: SpacesController) -> dict:
 
 
 def control_columns(controls: dict) -> list[list]:
-    """The widgets of :func:`spaces_controls` in three columns: EYE + up hint, COI, lens + pixel."""
-    return [[controls[k] for k in ("eye_x", "eye_y", "eye_z", "up")],
-            [controls[k] for k in ("coi_x", "coi_y", "coi_z")],
+    """The widgets of :func:`spaces_controls` in two columns: EYE, up hint, COI | lens, pixel."""
+    return [[controls[k] for k in ("eye_x", "eye_y", "eye_z", "up", "coi_x", "coi_y", "coi_z")],
             [controls[k] for k in ("fov", "near", "far", "px", "py")]]
 
 
@@ -627,28 +729,32 @@ def _rasterise(triangles: np.ndarray, size) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- layout
-def _compose_png(pngs) -> bytes:
+def _compose_png(pngs, vertical: bool = False) -> bytes:
+    """PNGs side by side (or one under the other, left-aligned), 8 px apart, on white."""
     from PIL import Image
 
     ims = [Image.open(io.BytesIO(p)).convert("RGB") for p in pngs]
-    w = sum(i.width for i in ims) + 8 * (len(ims) - 1)
-    h = max(i.height for i in ims)
+    gap = 8 * (len(ims) - 1)
+    if vertical:
+        w, h = max(i.width for i in ims), sum(i.height for i in ims) + gap
+    else:
+        w, h = sum(i.width for i in ims) + gap, max(i.height for i in ims)
     out = Image.new("RGB", (w, h), "white")
     x = 0
     for i in ims:
-        out.paste(i, (x, 0))
-        x += i.width + 8
+        out.paste(i, (0, x) if vertical else (x, 0))
+        x += (i.height if vertical else i.width) + 8
     buf = io.BytesIO()
     out.save(buf, format="PNG", compress_level=6)
     return buf.getvalue()
 
 
 def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
-    """World view and image panel side by side, control columns below.
+    """The world view with the controls (and the status note) beside it, image space below.
 
     Returns a ``views.Panel`` whose static PNG (what nbconvert, GitHub and an
-    unexecuted notebook show) has both pictures side by side. Make it the last
-    expression of the cell.
+    unexecuted notebook show) has the world view above the image-space
+    pictures. Make it the last expression of the cell.
     """
     import ipywidgets as W
 
@@ -658,25 +764,152 @@ def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
     pw = panel.widget
     pw.layout = W.Layout(flex="0 0 auto", width=f"{panel.png_size[0]}px",
                          height=f"{panel.png_size[1]}px", object_fit="contain")
-    top = W.HBox([left, pw], layout=W.Layout(align_items="flex-start"))
     cols = [W.VBox(list(c), layout=W.Layout(width="272px", flex="0 0 auto")) for c in control_columns]
-    rows = [top, W.HBox(cols)]
-    if note is not None:
-        rows.append(note)
-    box = W.VBox(rows)
+    right = [W.HBox(cols)] + ([note] if note is not None else [])
+    right_box = W.VBox(right, layout=W.Layout(flex="0 1 auto", padding="4px 0 0 8px"))
+    top = W.HBox([left, right_box], layout=W.Layout(align_items="flex-start"))
+    box = W.VBox([top, pw])
 
     class _SpacesPanel(Panel):
         def _repr_mimebundle_(self, **kwargs):
+            # static fallback: the world view beside the controls' state, the note, image space
             data = super()._repr_mimebundle_(**kwargs)
             import base64
 
-            both = _compose_png([view.image.value, panel.png()])
-            data["image/png"] = base64.b64encode(both).decode("ascii")
+            b64 = lambda b: base64.b64encode(b).decode("ascii")  # noqa: E731
+            png = panel.png()
+            data["image/png"] = b64(_compose_png([view.image.value, png], vertical=True))
+            pw, ph = panel.png_size
+            msg = f'<div style="margin:4px 0">{note.value}</div>' if note is not None else ""
+            data["text/html"] = (
+                f'<div class="gt-static-spaces">{self.static_html()}{msg}'
+                f'<img src="data:image/png;base64,{b64(png)}" width="{pw}" height="{ph}" '
+                'alt="image space: the package\'s projection beside pyvista\'s render"></div>')
             return data
 
     out = _SpacesPanel(view, [box], layout=W.Layout(display="flex", flex_flow="column"))
     out._gt_controls = [w for c in control_columns for w in c]
     return out
+
+
+class SpacesDemo:
+    """Notebook 01's live demo in one object (the wiring of FIGURE 7 + image space).
+
+    Builds a :class:`~graphics_transforms.views.Scene` with :class:`WorldActors`
+    (the world, the eye and its frame, the frustum, the COI, the picked pixel's
+    ray), its :class:`~graphics_transforms.views.LiveView`, an
+    :class:`ImagePanel` (the package's picture beside pyvista's, side by side,
+    ``scale`` times the image size), the sliders of :func:`spaces_controls` and
+    a status note, and connects them. Display it (last expression of a cell)
+    to get :func:`spaces_layout`.
+
+    A slider position the controller refuses (near ≥ far, EYE on COI, looking
+    along the up hint) changes nothing but the note (:func:`show_note`, not an
+    error): the pictures keep the last valid camera.
+
+    Parameters
+    ----------
+    mesh : pyvista.PolyData
+        The object in object space (the controller's vertices and faces).
+    rgb : array_like, shape (F, 3)
+        Its face colours (:func:`mesh_arrays`).
+    controller : SpacesController
+    scale : float
+        Image-space pictures' screen pixels per image pixel.
+    **scene
+        Home orbit of the world view (``azimuth, elevation, distance,
+        focal_point``, as :class:`~graphics_transforms.views.Scene`).
+
+    Attributes
+    ----------
+    ctl, scene, world, view, panel, controls, note, layout
+        The parts (``note`` is a ``views.StatusLine``; ``layout`` the panel).
+    """
+
+    def __init__(self, mesh, rgb, controller: SpacesController, scale: float = 1.5, **scene):
+        from .live import LiveView, connect
+        from .scene import Scene
+        from .widgets import StatusLine
+
+        self.ctl, self._mesh = controller, mesh
+        self.scene = Scene(**scene)
+        self.world = WorldActors(self.scene, mesh, controller)
+        self.view = LiveView(self.scene)
+        self.panel = ImagePanel(controller, rgb, CameraRender(mesh, controller), stacked=False,
+                                scale=scale)
+        self.controls = spaces_controls(controller)
+        self.note = StatusLine()
+        self._closeups: list = []  # (WorldActors, LiveView) that follow the sliders too
+        self.update = connect(self.controls, self._update, self.view)
+        self.layout = spaces_layout(self.view, self.panel, control_columns(self.controls),
+                                    self.note)
+
+    def _update(self, **values) -> None:  # runs on the kernel's main thread (views.connect)
+        if not self.ctl.set(**values):
+            show_note(self.note, self.ctl.note)  # nothing else moves: the last valid camera stays
+            return
+        self.note.info(self.ctl.summary())
+        self.world.update()
+        self.panel.update()
+        for world, view in self._closeups:
+            world.update()
+            view.refresh()
+
+    def closeup(self, azimuth: float = -90.0, elevation: float = 60.0, distance: float = 10.0,
+                focal_point=None):
+        """A second world view with its own Scene and camera (the main view is left alone).
+
+        It follows the sliders like the main one. Default ``focal_point``: halfway
+        between the eye and the ray's hit (or the COI), so the eye, the ray and
+        the hit are in the picture together. Returns the ``LiveView``; display it.
+        """
+        from .live import LiveView
+        from .scene import Scene
+
+        if focal_point is None:
+            end = self.ctl.ray["hit_world"]
+            end = self.ctl.coi if end is None else end
+            focal_point = tuple((self.ctl.eye + end) / 2)
+        scene = Scene(azimuth=azimuth, elevation=elevation, distance=distance,
+                      focal_point=focal_point)
+        world = WorldActors(scene, self._mesh, self.ctl)
+        view = LiveView(scene)
+        self._closeups.append((world, view))
+        return view
+
+    def snapshot(self) -> "Snapshot":
+        """The world view, the image-space pictures and the note as they are now (static).
+
+        For cells that move the sliders: their output keeps showing what that
+        cell did even after later cells move the demo on.
+        """
+        return Snapshot(_compose_png([self.view.image.value, self.panel.png()], vertical=True),
+                        self.note.message, self.note.value)
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.layout._repr_mimebundle_(**kwargs)
+
+    def __repr__(self) -> str:
+        return self.layout.text()
+
+
+class Snapshot:
+    """A PNG with the status line under it; ``text/plain`` is the status message."""
+
+    def __init__(self, png: bytes, message: str, message_html: str = ""):
+        self.png, self.message = png, message
+        self.message_html = message_html or f"<span>{message}</span>"
+
+    def _repr_mimebundle_(self, **kwargs):
+        import base64
+
+        b64 = base64.b64encode(self.png).decode("ascii")
+        html = (f'<div><img src="data:image/png;base64,{b64}" style="max-width:100%"/>'
+                f'<div class="gt-snapshot-note" style="font-size:13px">{self.message_html}</div></div>')
+        return {"text/html": html, "image/png": b64, "text/plain": repr(self)}
+
+    def __repr__(self) -> str:
+        return f"[snapshot of the demo: {self.message}]"
 
 
 # --------------------------------------------------------------------------- FIGURE 8
@@ -715,9 +948,9 @@ def pipeline_diagram(trace: dict | None = None, digits: int = 2) -> Picture:
     ax.axis("off")
     boxes = [("object space", "object"), ("world space", "world"), ("eye space", "eye"),
              ("clip space", "clip"), ("NDC", "ndc"), ("image space\n(pixels)", "pixel")]
-    arrows = ["model M\n(FIGURE 7)", "view V\n(EQ 1 frame)", "projection P", "÷ w\n(divide)",
+    arrows = ["model M\n(FIGURE 7)", "view V\n(EQ 1 frame)", "projection Proj", "÷ w\n(divide)",
               "viewport"]
-    back = ["M⁻¹", "V⁻¹", "P⁻¹", "", "viewport⁻¹"]
+    back = ["M⁻¹", "V⁻¹", "Proj⁻¹", "", "viewport⁻¹"]
     xs = np.arange(len(boxes)) * 1.75 + 0.15
     bw, bh, y0 = 1.45, 1.25, 1.25
     for x, (label, key) in zip(xs, boxes):
@@ -845,6 +1078,10 @@ def check_camera_frame(answer, eye, coi, up=(0.0, 1.0, 0.0)) -> Feedback:
             np.stack([_unit(bu), _unit(bv), _unit(bw)]),
         "w points from COI to EYE: the view direction is COI − EYE":
             np.stack([-u, v, -w]),
+        "w is reversed (it points from COI to EYE); u and v are right: w = COI − EYE, normalised":
+            np.stack([u, v, -w]),
+        "w = EYE − COI points backwards, and u, v built from it are reversed too: w = COI − EYE":
+            np.stack([-u, -v, -w]),
         "u points left: the order of the cross product matters, u = w × up":
             np.stack([-u, v, w]),
         "u and v are swapped: u is the camera's right, v its up":
@@ -914,6 +1151,8 @@ def check_object_direction(answer, model, direction_world) -> Feedback:
             _unit(M[:3, :3].T @ d),
         "that is the inverse transpose, the rule for surface normals; a direction uses M⁻¹ itself":
             _unit(np.linalg.inv(M[:3, :3]).T @ d),
+        "that is the world-space direction unchanged: carry it into object space with M⁻¹[:3, :3] "
+        "(then normalise)": _unit(d),
         NEGATION_MSG: -expected,
     }
     return check_array(answer, expected, mistakes=mistakes, name="the object-space direction")
