@@ -27,6 +27,7 @@ __all__ = [
     "check_quaternion",
     "check_bool",
     "common_matrix_mistakes",
+    "check_rotation",
 ]
 
 TRANSPOSE_MSG = (
@@ -333,3 +334,47 @@ def check_bool(answer, expected: bool, why: str = "") -> Feedback:
     if bool(answer) == bool(expected):
         return Feedback(True, f"Correct{tail}")
     return Feedback(False, f"not this time, the answer is {bool(expected)}{tail}")
+
+
+ROTATION_SIGN_MSG = (
+    "this turns the other way: a positive angle turns counter-clockwise looking from "
+    "the + end of the axis toward the origin (right-hand rule); flip the angle's sign"
+)
+WRONG_AXIS_MSG = "this is a turn about {axis}, not about {right}: use rotate_{right_short}"
+
+
+def check_rotation(answer, build: Callable[..., object], angle: float, *,
+                   name: str = "M", atol: float = 1e-6) -> Feedback:
+    """Check a rotation matrix that should be ``build(angle)`` and name the slip.
+
+    No EQ of its own (the rotations are EQ 12–14). ``build`` is one of the
+    package's ``rotate_x`` / ``rotate_y`` / ``rotate_z`` (or any one-angle
+    builder); ``angle`` is in radians. Diagnoses, in this order: the angle's
+    sign (turning the wrong way), degrees passed as radians, radians treated
+    as degrees, the same angle about another axis, the transpose (row
+    vectors, EQ 7), then :func:`check_array`'s shape / NaN checks.
+
+    >>> import numpy as np
+    >>> from graphics_transforms import rotate_y
+    >>> check_rotation(rotate_y(-90), rotate_y, np.radians(-90))
+    ✗ looks like degrees passed as radians: convert with np.radians(...) first
+    """
+    from graphics_transforms import rotate_x, rotate_y, rotate_z
+
+    angle = float(angle)
+    common = common_matrix_mistakes(build, angle)
+    mistakes: dict[str, object] = {ROTATION_SIGN_MSG: np.asarray(build(-angle), dtype=float)}
+    for msg in (DEG_AS_RAD_MSG, RAD_AS_DEG_MSG):
+        if msg in common:
+            mistakes[msg] = common[msg]
+    axes = {rotate_x: "x", rotate_y: "y", rotate_z: "z"}
+    if build in axes:
+        for other, ax in axes.items():
+            if other is build:
+                continue
+            msg = WRONG_AXIS_MSG.format(axis=f"world {ax}", right=f"world {axes[build]}",
+                                        right_short=axes[build])
+            mistakes[msg] = np.asarray(other(angle), dtype=float)
+            mistakes[msg + " (and check the sign)"] = np.asarray(other(-angle), dtype=float)
+    return check_array(answer, np.asarray(build(angle), dtype=float), atol=atol,
+                       mistakes=mistakes, name=name)

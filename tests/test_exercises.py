@@ -165,3 +165,19 @@ def test_check_bool():
 def test_check_bool_refuses_non_booleans(answer):
     fb = check_bool(answer, True)
     assert not fb and fb.message.startswith("expected True or False")
+
+
+def test_check_rotation_names_each_slip():
+    from graphics_transforms import rotate_x, rotate_y
+    from graphics_transforms.exercises import (
+        DEG_AS_RAD_MSG, ROTATION_SIGN_MSG, check_rotation,
+    )
+
+    a = np.radians(-90)
+    assert check_rotation(rotate_y(a), rotate_y, a)
+    assert check_rotation(rotate_y(-a), rotate_y, a).message == ROTATION_SIGN_MSG
+    assert check_rotation(rotate_y(a).T, rotate_y, a).message == ROTATION_SIGN_MSG
+    assert check_rotation(rotate_y(-90), rotate_y, a).message == DEG_AS_RAD_MSG
+    assert "about world x, not about world y" in check_rotation(rotate_x(a), rotate_y, a).message
+    assert "shape (3, 3)" in check_rotation(np.eye(3), rotate_y, a, name="M_ex").message
+    assert "no M_ex yet" in check_rotation(None, rotate_y, a, name="M_ex").message

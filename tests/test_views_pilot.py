@@ -96,3 +96,88 @@ def test_gimbal_lock_claim_in_the_text(pilot):
     np.testing.assert_allclose(plane.matrix, A, atol=1e-12)
     roll.value = 0
     yaw.value = 0
+
+
+def _run_all():
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    ns: dict = {}
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            exec(compile(cell.source, f"{NOTEBOOK.name}", "exec"), ns)
+    return nb, ns
+
+
+def test_run_all_leaves_the_starting_pose_and_reveals_nothing():
+    """After Run All the view shows the starting pose the text describes above it:
+    the reveal buttons act only when clicked (review: Run All defeated the reveal)."""
+    _, ns = _run_all()
+    try:
+        assert [ns[k].value for k in ("yaw", "pitch", "roll")] == [0, 0, 0]
+        np.testing.assert_allclose(ns["scene"].matrix("plane"), np.eye(4), atol=1e-12)
+    finally:
+        ns["scene"].close()
+
+
+def test_reveals_set_the_pose_their_answers_describe():
+    _, ns = _run_all()
+    try:
+        view, plane = ns["view"], ns["plane"]
+        n = view.frames_pushed
+        shown, text = ns["reveal_yaw"]()
+        assert view.frames_pushed > n                      # "scroll up: the aircraft has turned"
+        np.testing.assert_allclose(plane.matrix[:3, 2], [1, 0, 0], atol=1e-12)  # nose along +x
+        np.testing.assert_allclose(ns["scene"].matrix("plane"), plane.matrix)
+        assert repr(shown).startswith("M = [[ 0.  0.  1.  0.]") and "[1. 0. 0.]" in text
+        shown, text = ns["reveal_pitch"]()
+        np.testing.assert_allclose(plane.matrix[:3, 2], [0, -0.5, np.sqrt(3) / 2], atol=1e-12)
+        assert text.endswith("the nose went down")          # +x is the left wing
+        ns["pitch"].value = -90                               # "pitch -90 points it straight up"
+        np.testing.assert_allclose(plane.matrix[:3, 2], [0, 1, 0], atol=1e-12)
+        reveal = views.reveal("Reveal: yaw = 90°", ns["reveal_yaw"])
+        reveal.button.click()
+        assert reveal.revealed and ns["yaw"].value == 90 and ns["pitch"].value == 0
+    finally:
+        ns["scene"].close()
+
+
+def test_exercise_solution_passes_and_the_slips_are_named():
+    _, ns = _run_all()
+    ns["scene"].close()
+    assert ns["check_rotation"](ns["M_ex"], ns["gt"].rotate_y, np.radians(-90))
+    np.testing.assert_allclose(ns["M_ex"][:3, 2], [-1, 0, 0], atol=1e-12)  # nose along -x
+
+
+def test_code_cells_are_short_and_markers_balanced():
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        lines = [ln for ln in cell.source.splitlines()
+                 if ln.strip() and not ln.strip().startswith("#")]
+        assert len(lines) <= 10, cell.source
+    src = "\n".join(c.source for c in nb.cells)
+    assert src.count("### BEGIN SOLUTION") == src.count("### END SOLUTION") >= 1
+
+
+def test_committed_live_view_output_shows_controls_and_matrix():
+    """Without a kernel (GitHub, nbconvert) the view's output shows the PNG, the
+    sliders' values and the matrix (review: only the picture was shown)."""
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    cell = next(c for c in nb.cells if "views.layout(view" in c.source)
+    html = next(o["data"]["text/html"] for o in cell.outputs if "text/html" in o.get("data", {}))
+    assert "data:image/png;base64," in html
+    for desc in ("yaw y (°)", "pitch x (°)", "roll z (°)"):
+        assert desc in html
+    assert "gt-matrix" in html and "M =" in html
+
+
+def test_contents_table_links_only_existing_notebooks():
+    import re
+
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    links = set(re.findall(r"\]\(([^)#]+\.ipynb)", text))
+    assert links == {"01_spaces.ipynb", "02_homogeneous_matrices.ipynb"}
+    for link in links:
+        assert (NOTEBOOK.parent / link).exists()
+    assert "EQ 2–17" in text and "FIGURE 10–13" in text and "EQ 2–8" not in text

@@ -174,6 +174,8 @@ _LAZY = {
     "controls_html": "widgets",
     "Reveal": "widgets",
     "reveal": "widgets",
+    "yaw_pitch_roll_sliders": "widgets",
+    "aircraft_scene": "live",
     "Controller": "controllers",
     "FixedAnglesController": "controllers",
     "AxisAngleController": "controllers",

@@ -15,7 +15,7 @@ import threading
 import time
 
 
-__all__ = ["LiveView", "connect", "ERRORS", "report_error"]
+__all__ = ["LiveView", "connect", "ERRORS", "report_error", "aircraft_scene"]
 
 log = logging.getLogger("graphics_transforms.views")
 # No "last resort" printing to stderr in a notebook: the status line shows the
@@ -325,3 +325,21 @@ def connect(controls, callback, view: LiveView | None = None, status=None,
         update()
     return update
 
+
+
+def aircraft_scene(world_axes: str = "corner", size=None, orbit: bool = True, **scene_kwargs):
+    """``(scene, view)``: a :class:`Scene` with the aircraft (actor ``"plane"``)
+    and the world axes drawn off the model, and its :class:`LiveView`.
+
+    ``world_axes`` is ``"corner"`` (default), ``"origin"`` (thin triad through
+    the model) or ``None``; see :meth:`Scene.add_world_axes`. Other keywords go
+    to :class:`Scene` (``azimuth``, ``elevation``, ``distance``, ...).
+    """
+    from . import models
+    from .scene import Scene
+
+    scene = Scene(size=size, **scene_kwargs)
+    scene.add_mesh(models.aircraft(), name="plane")
+    if world_axes is not None:
+        scene.add_world_axes(world_axes)
+    return scene, LiveView(scene, orbit=orbit)

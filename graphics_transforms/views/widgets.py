@@ -18,7 +18,7 @@ __all__ = [
     "AngleSlider", "angle_slider", "main_slider", "MatrixDisplay", "matrix_html",
     "StatusLine", "Panel", "layout", "rounded", "MAIN_SLIDER_CLASS", "VIEW_CLASS",
     "ShownMatrix", "ShownMatrices", "show_matrix", "show_matrices", "matrix_text",
-    "controls_html", "Reveal", "reveal",
+    "controls_html", "Reveal", "reveal", "yaw_pitch_roll_sliders",
 ]
 
 #: CSS class of the live view's Image (DOM contract with the browser test).
@@ -515,3 +515,15 @@ def reveal(description: str, action, loop=None) -> Reveal:
         views.reveal("Reveal: yaw = 90°", answer)
     """
     return Reveal(description, action, loop=loop)
+
+
+def yaw_pitch_roll_sliders(yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0):
+    """Three :class:`AngleSlider` (degrees): ``yaw y`` (the main slider, ±180),
+    ``pitch x`` (±90) and ``roll z`` (±180), in that order.
+
+    The names say the fixed world axis each one turns about (notebook 00's
+    convention: pitch about x, yaw about y, roll about z).
+    """
+    return (main_slider(angle_slider("yaw y", yaw)),
+            angle_slider("pitch x", pitch, -90, 90),
+            angle_slider("roll z", roll))
