@@ -349,3 +349,193 @@ def test_pose_view_draws_answers_and_survives_bad_ones():
     np.testing.assert_allclose(v.scene.matrices["plane"], np.eye(4))
     v = h.PoseView(np.eye(3))  # a 3x3 is drawn as a rotation
     assert not v.view.status.is_error
+
+
+# --------------------------------------------------------------------------- framing
+
+
+def _assert_in_image(demo, where):
+    """Every visible actor's points project inside the frame (what a reader sees)."""
+    demo.scene.frame()  # applies the camera
+    w, hgt = demo.scene.size
+    for name, actor in demo.scene.actors.items():
+        if not actor.GetVisibility():
+            continue
+        xy = h.projected_points(demo.scene, name)
+        assert np.all((xy[:, 0] >= 0) & (xy[:, 0] <= w) & (xy[:, 1] >= 0) & (xy[:, 1] <= hgt)), (
+            f"{type(demo).__name__} {where}: {name!r} leaves the image, x in "
+            f"[{xy[:, 0].min():.0f}, {xy[:, 0].max():.0f}], y in [{xy[:, 1].min():.0f}, "
+            f"{xy[:, 1].max():.0f}] for {w}×{hgt}")
+
+
+def test_projected_points_match_vtk_world_to_display():
+    import vtk
+
+    demo = h.OrderView()
+    demo.scene.frame()
+    xy = h.projected_points(demo.scene, "plane")
+    M, pts = demo.scene.matrices["plane"], np.asarray(demo.scene.meshes["plane"].points)
+    coord = vtk.vtkCoordinate()
+    coord.SetCoordinateSystemToWorld()
+    for i in (0, len(pts) // 2, len(pts) - 1):
+        coord.SetValue(*(M[:3, :3] @ pts[i] + M[:3, 3]))
+        dx, dy = coord.GetComputedDoubleDisplayValue(demo.scene.plotter.renderer)
+        np.testing.assert_allclose(xy[i], [dx, demo.scene.size[1] - dy], atol=1.0)
+
+
+def _ends(w):
+    return list(w.options) if not hasattr(w, "min") else [w.min, w.max]
+
+
+@pytest.mark.parametrize("cls", [h.OrderView, h.PivotView, h.PlacementView, h.BasicTransformView])
+def test_every_slider_end_stays_in_the_image(cls):
+    demo = cls()
+    kinds = demo.controls["kind"].options if "kind" in demo.controls else [None]
+    for kind in kinds:
+        if kind is not None:
+            demo.controls["kind"].value = kind
+        for name, w in demo.controls.items():
+            if name == "kind" or (kind is not None and name not in demo.controller.parameters):
+                continue
+            start = w.value
+            for v in _ends(w):
+                w.value = v
+                _assert_in_image(demo, f"{kind or ''} {name} = {v}")
+            w.value = start
+
+
+def test_reviewed_extremes_stay_in_the_image():
+    """The cut-off poses of the review (order x = 4, pivot x = 3, placement x = 4), all angles."""
+    demo = h.OrderView()
+    demo.controls["distance"].value = 4.0
+    for order in h.OrderController.ORDERS:
+        demo.controls["order"].value = order
+        for a in range(-180, 181, 15):
+            demo.controls["angle"].value = a
+            _assert_in_image(demo, f"order {order}, translate x = 4, rotate y = {a}")
+    demo = h.PivotView()
+    for p in (demo.controls["pivot_x"].min, demo.controls["pivot_x"].max):
+        demo.controls["pivot_x"].value = p
+        for a in range(-180, 181, 15):
+            demo.controls["angle"].value = a
+            _assert_in_image(demo, f"pivot x = {p}, rotate y = {a}")
+    demo = h.PlacementView()
+    for x in (-1.0, 4.0):
+        demo.controls["x"].value = x
+        for hd, pt, rl in itertools.product(range(-180, 181, 45), (-90, -45, 0, 45, 90),
+                                            (-180, -90, 0, 90)):
+            demo.controls["heading"].value = hd
+            demo.controls["pitch"].value = pt
+            demo.controls["roll"].value = rl
+            _assert_in_image(demo, f"x = {x}, heading {hd}, pitch {pt}, roll {rl}")
+
+
+# --------------------------------------------------------------------------- review fixes
+
+
+def test_placement_gamma_is_level_gamma_plus_roll_and_never_minus_zero():
+    for hd, pt, rl in itertools.product((-150, 0, 40, 120), (-60, 0, 25, 80), (-180, -45, 0, 90)):
+        c = h.PlacementController(*np.radians([hd, pt, rl]))
+        wrapped = np.degrees(h._wrap(c.level_gamma + c.roll))
+        got = np.degrees(c.route_a.roll)
+        assert abs((wrapped - got + 180) % 360 - 180) < 1e-6, (hd, pt, rl)
+        # γ_level does not depend on the roll slider
+        c0 = h.PlacementController(*np.radians([hd, pt, 0]))
+        assert abs((np.degrees(c.level_gamma - c0.level_gamma) + 180) % 360 - 180) < 1e-6
+        text = c.angles_text()
+        assert "-0.00°" not in text and "roll about the nose" not in text
+        assert "γ, route (a)'s third rotation" in text and "roll slider" in text
+    c = h.PlacementController(np.radians(-180), np.radians(-90), np.radians(-180))
+    assert "-0.00°" not in c.angles_text()
+
+
+def test_placement_pitch_90_notes_route_b_singular_case():
+    for pitch in (-90, 90):
+        c = h.PlacementController(np.radians(30), np.radians(pitch), 0.0)
+        assert "parallel to the usual up hint" in c.up_note and not c.note
+        assert np.all(np.isfinite(c.route_b)) and c.difference < 1e-9
+    assert not h.PlacementController(np.radians(30), np.radians(89), 0.0).up_note
+    demo = h.PlacementView()
+    demo.controls["pitch"].value = 90
+    assert "route (b)&#x27;s singular case" in demo.text.value
+    assert "gt-note" in demo.text.value and "⚠" not in demo.text.value  # a note, not a failure
+    assert not demo.view.status.is_error and "⚠" not in demo.view.status.value
+    demo.controls["pitch"].value = 25
+    assert "gt-note" not in demo.text.value
+    demo.controls["heading"].value = 90
+    demo.controls["pitch"].value = 0
+    assert "undefined" in demo.text.value and "⚠" not in demo.text.value
+
+
+def test_order_view_names_each_order_in_3d_and_keeps_coordinates_whole():
+    demo = h.OrderView()
+    for order in h.OrderController.ORDERS:
+        demo.controls["order"].value = order
+        c = demo.controller
+        tags = {t.actor.GetInput(): np.array(t.actor.GetPosition()) for t in demo.tags.values()}
+        assert set(tags) == {"T·R", "R·T"}
+        # each name sits above the aircraft its order places, whichever is solid
+        np.testing.assert_allclose(tags["T·R"], c.TR[:3, 3] + [0, 0.9, 0], atol=1e-12)
+        np.testing.assert_allclose(tags["R·T"], c.RT[:3, 3] + [0, 0.9, 0], atol=1e-12)
+        html = demo.caption.value
+        for o in c.ORDERS:
+            assert f'<span style="white-space:nowrap">{o} puts the origin at {c.where(o)}</span>' in html
+        assert f"solid: <b>{order}</b>" in html
+
+
+def test_basic_transform_view_starts_where_told():
+    demo = h.BasicTransformView("uniform scale via w (EQ 11)", s=2.0)
+    assert demo.controls["kind"].value == "uniform scale via w (EQ 11)"
+    np.testing.assert_allclose(demo.controller.matrix, gt.homogeneous_scale(2.0))
+    np.testing.assert_allclose(demo.scene.matrices["plane"], gt.scale(2.0), atol=1e-12)
+    with pytest.raises(ValueError, match="expected start values"):
+        h.BasicTransformView(wibble=1)
+
+
+def test_object_space_view_figure_10a():
+    demo = h.ObjectSpaceView()
+    np.testing.assert_allclose(demo.scene.matrices["plane"], np.eye(4))
+    assert {t.actor.GetInput() for t in demo.tags} == {"nose: +z", "up: +y"}
+    _assert_in_image(demo, "FIGURE 10(a)")
+    assert demo._repr_mimebundle_()["text/plain"].startswith("[3D view")
+
+
+def test_rigid_case_in_degrees_is_described_as_rigid():
+    desc, M, rigid = [c for c in h.RIGID_CASES if "degrees" in c[0]][0]
+    assert rigid and gt.is_rigid_motion(M) and "still a rotation, so rigid" in desc
+
+
+def _snapshot(demo):
+    state = {k: w.value for k, w in demo.controls.items()}
+    if hasattr(demo, "scene"):
+        state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
+    return state
+
+
+def test_run_all_leaves_every_view_as_the_cell_that_built_it():
+    """No later cell changes an earlier view out of sight (or it puts it back)."""
+    import json
+    from pathlib import Path
+
+    nb = json.loads((Path(__file__).parents[1] / "notebooks/02_homogeneous_matrices.ipynb").read_text())
+    ns, built = {}, {}
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] != "code":
+            continue
+        exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
+        for name, obj in list(ns.items()):
+            if isinstance(obj, h._Demo) and id(obj) not in built:
+                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    assert len(built) >= 5
+    for i, name, obj, state in built.values():
+        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
+
+
+def test_static_fallback_shows_the_matrices_under_the_view():
+    demo = h.PlacementView()
+    html = demo._repr_mimebundle_()["text/html"]
+    assert "data:image/png;base64," in html
+    assert "M (a)" in html and "M (b)" in html and "x angle (FIGURE 11)" in html
+    assert "heading" in html  # the sliders' state
+    html = h.PivotView()._repr_mimebundle_()["text/html"]
+    assert "T(p)" in html and "T(−p)" in html

@@ -9,8 +9,8 @@ Two layers, GUIDE §5:
   They take **radians** and never produce a non-finite matrix at any slider
   position: the degenerate positions (a nose along ±x for FIGURE 11, a zero
   scale for EQ 10) are handled and reported in ``controller.note``.
-- **Views** (``ConventionsView``, ``OrderView``, ``BasicTransformView``,
-  ``PivotView``, ``PlacementView``, ``PoseView``) build a
+- **Views** (``ConventionsView``, ``ObjectSpaceView``, ``OrderView``,
+  ``BasicTransformView``, ``PivotView``, ``PlacementView``, ``PoseView``) build a
   :class:`~graphics_transforms.views.Scene`, a
   :class:`~graphics_transforms.views.LiveView` and the widgets, and wire them
   with :func:`~graphics_transforms.views.connect` exactly as notebook 00 does
@@ -51,6 +51,7 @@ __all__ = [
     "plot_projections",
     "arrow_matrix",
     "ConventionsView",
+    "ObjectSpaceView",
     "OrderView",
     "BasicTransformView",
     "PivotView",
@@ -210,13 +211,14 @@ class OrderController:
     def matrices(self) -> dict:
         return {"plane": self.matrix, "ghost": self.other}
 
-    def summary(self) -> str:
-        def where(M):
-            p = M[:3, 3]
-            return "(" + ", ".join(_fmt(v, 2) for v in p) + ")"
+    def where(self, order: str) -> str:
+        """Where ``order`` (``"T·R"`` or ``"R·T"``) puts the aircraft's origin, e.g. ``"(3, 0, 0)"``."""
+        M = self.TR if order == "T·R" else self.RT
+        return "(" + ", ".join(_fmt(v, 2) for v in M[:3, 3]) + ")"
 
-        return (f"T·R puts the aircraft's origin at {where(self.TR)}; "
-                f"R·T puts it at {where(self.RT)}")
+    def summary(self) -> str:
+        return (f"T·R puts the aircraft's origin at {self.where('T·R')}; "
+                f"R·T puts it at {self.where('R·T')}")
 
 
 # --------------------------------------------------------------------------- EQ 8-14, 17
@@ -329,7 +331,9 @@ class PivotController:
 
     @property
     def matrices(self) -> dict:
-        return {"plane": self.matrix, "ghost": self.about_origin, "pivot": _t.translate(self.pivot)}
+        r = max(float(np.linalg.norm(self.pivot)), 1e-6)  # the origin's circle about the pivot
+        return {"plane": self.matrix, "ghost": self.about_origin, "pivot": _t.translate(self.pivot),
+                "path": _t.compose(_t.translate(self.pivot), _t.scale(r, 1.0, r))}
 
 
 # --------------------------------------------------------------------------- FIGURE 10-13
@@ -397,6 +401,13 @@ class PlacementController:
         r = float(np.hypot(d[1], d[2]))
         self.note = ("the nose is along ±x: its projection onto the y-z plane (FIGURE 11) is a "
                      "point, so the x angle is undefined; taken as 0" if r < _pl.PARALLEL_SIN else "")
+        # route (b)'s singular case (the box in the notebook): a nose along ±y is parallel to
+        # the usual up hint, world +y, and up × Z = 0. The desired up used here comes from the
+        # heading (the wings-level up of a pitch just short of ±90°), so M (b) still exists.
+        self.up_note = ("the nose is along ±y, parallel to the usual up hint +y: up × Z = 0, so "
+                        "+y cannot fix the roll (route (b)'s singular case). Here the up comes "
+                        "from the heading instead: the wings-level up of a pitch just short of "
+                        "±90°" if np.hypot(d[0], d[2]) < _pl.PARALLEL_SIN else "")
         nose_only = _pl.align_rotations_from_projections(d, position=self.position,
                                                          allow_degenerate=True)
         self.nose_only = nose_only.matrix
@@ -422,16 +433,42 @@ class PlacementController:
             "xz": (o, length * a.xz_projection),
         }
 
+    @property
+    def level_gamma(self) -> float:
+        """Route (a)'s third rotation γ for roll 0: the turn about the nose that levels the wings.
+
+        The two projection rotations leave the aircraft banked by some angle
+        that depends on the heading and pitch; γ undoes that and adds the
+        roll slider's bank: ``γ = level_gamma + roll`` (wrapped to ±180°).
+        """
+        return float(_wrap(self.route_a.roll - self.roll))
+
     def angles_lines(self) -> list:
         a = self.route_a
-        deg = [np.degrees(v) for v in (a.x_angle, a.y_angle, a.roll)]
-        return [f"x angle (FIGURE 11): {deg[0]:.2f}°",
-                f"y angle (FIGURE 12): {deg[1]:.2f}°",
-                f"roll about the nose: {deg[2]:.2f}°",
+        x, y, g = (np.degrees(v) for v in (a.x_angle, a.y_angle, a.roll))
+        g0, r = np.degrees(self.level_gamma), np.degrees(self.roll)
+        return [f"x angle (FIGURE 11): {_deg(x)}",
+                f"y angle (FIGURE 12): {_deg(y)}",
+                f"γ, route (a)'s third rotation (about the nose): {_deg(g)}",
+                f"  = {_deg(g0)} that levels the wings + roll slider {_deg(r, 0)}",
                 f"max |M_a - M_b| = {self.difference:.1e}"]
 
     def angles_text(self) -> str:
         return "; ".join(self.angles_lines())
+
+
+def _wrap(angle):
+    """An angle (radians) wrapped to (-π, π]."""
+    a = np.mod(angle + np.pi, 2 * np.pi) - np.pi
+    return np.where(a <= -np.pi + 1e-12, np.pi, a)
+
+
+def _deg(value: float, digits: int = 2) -> str:
+    """Degrees with ``digits`` decimals and a degree sign; never ``-0.00°``."""
+    s = f"{value:.{digits}f}"
+    if float(s) == 0:
+        s = f"{0.0:.{digits}f}"
+    return s + "°"
 
 
 def plot_projections(direction, ax=None):
@@ -575,7 +612,8 @@ def _rigid_cases():
         ("a uniform scale through w (EQ 11)", _t.homogeneous_scale(2.0), False),
         ("a mirror: scale(1, 1, -1)", _t.scale(1.0, 1.0, -1.0), False),
         ("a shear", shear, False),
-        ("a rotation by 90 degrees, i.e. of rotate_z(90) in radians", _t.rotate_z(90.0), True),
+        ("rotate_z(90), an angle meant in degrees but taken as radians (a wrong angle, "
+         "yet still a rotation, so rigid)", _t.rotate_z(90.0), True),
         ("a perspective matrix (bottom row 0 0 -1 0)", persp, False),
     ]
 
@@ -693,12 +731,161 @@ class _Demo:
         return self.panel._repr_mimebundle_(**kwargs)
 
 
+def _mesh_points(mesh) -> np.ndarray:
+    """The points a view must keep in the image: the mesh's convex hull (and its labels)."""
+    pts = np.asarray(mesh.points, dtype=float)
+    if len(pts) > 64:
+        try:
+            from scipy.spatial import ConvexHull
+
+            pts = pts[ConvexHull(pts).vertices]
+        except Exception:  # no scipy, or a flat mesh: all the points
+            pass
+    if "label_pos" in mesh.field_data:  # room for the labels' text
+        lp = np.asarray(mesh.field_data["label_pos"], dtype=float).reshape(-1, 3)
+        pts = np.vstack([pts, lp * 1.15])
+    return pts
+
+
+def camera_axes(azimuth: float, elevation: float):
+    """``(right, up, back)`` unit vectors of the Scene camera at this orbit (degrees)."""
+    az, el = np.radians(azimuth), np.radians(elevation)
+    back = np.array([np.sin(az) * np.cos(el), np.sin(el), np.cos(az) * np.cos(el)])
+    right = np.cross(-back, [0.0, 1.0, 0.0])
+    right /= np.linalg.norm(right)
+    return right, np.cross(right, -back), back
+
+
+def sphere_points(center, radius: float, n: int = 300) -> np.ndarray:
+    """``n`` points spread evenly over a sphere (Fibonacci lattice).
+
+    For :func:`frame_poses`: an actor that can take **any** orientation about
+    a point sweeps out the ball of its farthest point's radius.
+    """
+    k = np.arange(n) + 0.5
+    y = 1 - 2 * k / n
+    r, t = np.sqrt(1 - y * y), np.pi * (1 + 5 ** 0.5) * k
+    return np.asarray(center, dtype=float) + radius * np.c_[r * np.cos(t), y, r * np.sin(t)]
+
+
+def reach(mesh) -> float:
+    """The farthest distance of ``mesh``'s points (and labels) from its object-space origin."""
+    return float(np.linalg.norm(_mesh_points(mesh), axis=1).max())
+
+
+def frame_poses(scene, poses, fill: float = 0.9, extra=None) -> dict:
+    """Set the scene's home camera so every pose in ``poses`` stays inside the image.
+
+    ``poses`` is an iterable of ``{actor name: 4x4}``; an actor missing from a
+    pose keeps its current matrix (the world triad, the planes). Keeps the
+    scene's azimuth and elevation, picks the focal point that centres the
+    poses' projected extent and the nearest distance at which the farthest
+    point still projects inside ``fill`` of the image (perspective, the
+    camera's vertical view angle and the image's aspect). Call it with the
+    poses at the ends of every slider when the view is built. ``extra``:
+    world points to keep in view as well (e.g. :func:`sphere_points`).
+    """
+    mats = {n: [] for n in scene.meshes}
+    for pose in poses:
+        for name, M in pose.items():
+            mats[name].append(np.asarray(M, dtype=float))
+    chunks = []
+    for name, mesh in scene.meshes.items():
+        local = _mesh_points(mesh)
+        for M in mats[name] or [scene.matrices.get(name, np.eye(4))]:
+            chunks.append(local @ M[:3, :3].T + M[:3, 3])
+    if extra is not None:
+        chunks.append(np.asarray(extra, dtype=float).reshape(-1, 3))
+    pts = np.vstack(chunks)
+    right, up, back = camera_axes(scene.home["azimuth"], scene.home["elevation"])
+    w, h = scene.size
+    tv = np.tan(np.radians(scene.plotter.camera.view_angle) / 2) * fill
+    th = tv * w / h
+    f = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+    for _ in range(3):  # centre the extent as seen from the camera, then fit
+        q = pts - f
+        x, y, z = q @ right, q @ up, q @ back
+        D = float(np.max(z + np.maximum(np.abs(x) / th, np.abs(y) / tv)))
+        sx, sy = x / (D - z), y / (D - z)  # tangent of each point's angle off the axis
+        f = f + D * (0.5 * (sx.max() + sx.min()) * right + 0.5 * (sy.max() + sy.min()) * up)
+    q = pts - f
+    x, y, z = q @ right, q @ up, q @ back
+    D = float(np.max(z + np.maximum(np.abs(x) / th, np.abs(y) / tv)))
+    scene.home.update(distance=D, focal_point=f)
+    scene.reset_camera()
+    return {"distance": D, "focal_point": f}
+
+
+def projected_points(scene, name: str) -> np.ndarray:
+    """Pixel coordinates ``(n, 2)`` (x right, y down) of actor ``name``'s points in the last frame.
+
+    Through VTK's composite projection of the scene camera (world to
+    normalised device coordinates), for tests of the framing.
+    """
+    cam = scene.plotter.camera
+    w, h = scene.size
+    P = np.array([[cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1).GetElement(i, j)
+                   for j in range(4)] for i in range(4)])
+    M = scene.matrices[name]
+    pts = np.asarray(scene.meshes[name].points, dtype=float)
+    world = pts @ M[:3, :3].T + M[:3, 3]
+    ndc = np.c_[world, np.ones(len(world))] @ P.T
+    ndc = ndc[:, :3] / ndc[:, 3:4]
+    return np.c_[(ndc[:, 0] + 1) * w / 2, (1 - ndc[:, 1]) * h / 2]
+
+
+def _sweep(slider, n: int = 24) -> list:
+    """The slider's values the camera must cover: both ends and ``n`` steps (radians for angles)."""
+    vals = np.linspace(slider.min, slider.max, n + 1)
+    return list(np.radians(vals)) if hasattr(slider, "radians") else list(vals)
+
+
+class _Tag:
+    """A camera-facing text (any Unicode, e.g. "T·R") at ``where`` in an actor's object space.
+
+    ``models.with_labels`` takes ASCII only (VTK string arrays), so the text is
+    a ``vtkBillboardTextActor3D`` of its own; a transparent one-point actor
+    ``name`` marks the spot, so :func:`frame_poses` keeps it in the image.
+    ``place(M)`` moves both.
+    """
+
+    def __init__(self, scene, name: str, text: str, where, color=(0.1, 0.1, 0.1)):
+        import pyvista as pv
+        import vtk
+
+        self.scene, self.name, self.where = scene, name, np.asarray(where, dtype=float)
+        scene.add_mesh(pv.PolyData(self.where[None, :]), name=name, opacity=0.0)
+        self.actor = vtk.vtkBillboardTextActor3D()
+        self.actor.SetInput(text)
+        tp = self.actor.GetTextProperty()
+        tp.SetFontSize(max(12, int(round(scene.size[1] / 17))))
+        tp.SetColor(*color)
+        tp.BoldOn()
+        tp.SetJustificationToCentered()
+        tp.SetVerticalJustificationToCentered()
+        scene.plotter.renderer.AddActor(self.actor)
+        self.place(np.eye(4))
+
+    def place(self, M) -> None:
+        M = np.asarray(M, dtype=float)
+        self.scene.set_matrix(self.name, M)
+        self.actor.SetPosition(*(M[:3, :3] @ self.where + M[:3, 3]))
+
+
+def _unit_circle_xz(n: int = 96):
+    """A closed polyline: the unit circle in the x-z plane about the origin (scale it with a matrix)."""
+    import pyvista as pv
+
+    t = np.linspace(0, 2 * np.pi, n + 1)
+    pts = np.c_[np.cos(t), np.zeros_like(t), np.sin(t)]
+    return pv.lines_from_points(pts)
+
+
 def _base_scene(**kw):
     from . import models
     from .scene import Scene
 
-    scene = Scene(**kw)
-    scene.add_mesh(models.axes_triad(1.0), name="world")
+    scene = Scene(**kw)  # the world axes come after the models: scene.add_world_axes
     return scene, models
 
 
@@ -750,13 +937,25 @@ class OrderView(_Demo):
         from .widgets import MatrixDisplay, main_slider
 
         self.controller = OrderController(distance, np.radians(angle_deg))
-        self.scene, models = _base_scene(azimuth=0.0, elevation=60.0, distance=13.0)
-        plane = models.aircraft(1.6)
+        self.scene, models = _base_scene(azimuth=0.0, elevation=40.0)
+        plane = models.aircraft(2.0)
         self.scene.add_mesh(plane, name="ghost", opacity=0.3)
         self.scene.add_mesh(plane, name="plane")
-        self.view = LiveView(self.scene)
+        self.scene.add_world_axes("origin")  # thin, tips beyond the aircraft at the origin
+        # R·T's path: its origin runs around a circle of radius |t| about the world origin
+        self.scene.add_mesh(_unit_circle_xz(), name="path", color="#9a9a9a", line_width=1)
+        # the name of each order, in the view, above the aircraft it places
+        self.tags = {key: _Tag(self.scene, key, order, (0.0, 0.9, 0.0))
+                     for order, key in (("T·R", "tag_TR"), ("R·T", "tag_RT"))}
         angle = main_slider(_angle("rotate y", angle_deg))
         dist = _slider("translate x", distance, 0.0, 4.0, 0.25)
+        poses, c0 = [], OrderController()
+        for d in (dist.min, dist.max):
+            for a in _sweep(angle):
+                c0.set(distance=d, angle=a)
+                poses.append(self.pose(c0))
+        frame_poses(self.scene, poses)
+        self.view = LiveView(self.scene)
         order = W.ToggleButtons(options=OrderController.ORDERS, value="T·R",
                                 tooltips=["rotate first, then translate",
                                           "translate first, then rotate"],
@@ -767,14 +966,30 @@ class OrderView(_Demo):
         def update(angle, distance, order):
             c = self.controller
             c.set(angle=angle, distance=distance, order=order)
-            for name, M in c.matrices.items():
-                self.scene.set_matrix(name, M)
+            for name, M in self.pose(c).items():
+                if name in self.tags:
+                    self.tags[name].place(M)
+                else:
+                    self.scene.set_matrix(name, M)
             self.matrix.matrix = c.matrix
-            self.caption.value = (f"<small>solid: {c.order} (this matrix); faint: the other "
-                                  f"order.<br>{_html.escape(c.summary())}</small>")
+            self.caption.value = self.caption_html()
 
         self._finish({"angle": angle, "distance": dist, "order": order}, update,
                      [self.matrix, self.caption])
+
+    @staticmethod
+    def pose(c) -> dict:
+        """Actor matrices for a controller state: solid, faint, and the two name tags."""
+        r = max(abs(c.distance), 1e-6)
+        return {**c.matrices, "tag_TR": c.TR, "tag_RT": c.RT, "path": _t.scale(r, 1.0, r)}
+
+    def caption_html(self) -> str:
+        c = self.controller
+        other = "R·T" if c.order == "T·R" else "T·R"
+        nowrap = '<span style="white-space:nowrap">{}</span>'
+        lines = [f"solid: <b>{c.order}</b> (this matrix), faint: {other}; each is named in the view",
+                 *(nowrap.format(f"{o} puts the origin at {c.where(o)}") for o in c.ORDERS)]
+        return "<small>" + "<br>".join(lines) + "</small>"
 
 
 class BasicTransformView(_Demo):
@@ -784,18 +999,23 @@ class BasicTransformView(_Demo):
                   sx=(-2, 2.5, 0.05, 1.0), sy=(-2, 2.5, 0.05, 1.0), sz=(-2, 2.5, 0.05, 1.0),
                   s=(0.1, 3, 0.05, 1.0))
 
-    def __init__(self, kind: str = "translate (EQ 9)"):
+    def __init__(self, kind: str = "translate (EQ 9)", **start):
+        """``start``: initial slider values, e.g. ``s=2`` (``angle`` in degrees)."""
         import ipywidgets as W
 
         from .live import LiveView
         from .widgets import MatrixDisplay
 
+        unknown = set(start) - set(BasicTransformController.DEFAULTS)
+        if unknown:
+            raise ValueError(f"expected start values among {sorted(BasicTransformController.DEFAULTS)}, "
+                             f"got {sorted(unknown)}")
         self.controller = BasicTransformController(kind)
-        self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0, distance=10.0)
+        self.scene, models = _base_scene(azimuth=-35.0, elevation=25.0)
         plane = models.aircraft(1.6)
         self.scene.add_mesh(plane, name="ghost", opacity=0.2)
         self.scene.add_mesh(plane, name="plane")
-        self.view = LiveView(self.scene)
+        self.scene.add_world_axes("origin")  # thin, tips beyond the aircraft at the origin
         controls = {"kind": W.Dropdown(options=list(BasicTransformController.KINDS), value=kind,
                                        description="transform",
                                        style={"description_width": _DESC_WIDTH},
@@ -803,8 +1023,10 @@ class BasicTransformView(_Demo):
         for k, (lo, hi, st, v) in self.RANGES.items():
             label = "S, w = 1/S" if k == "s" else k
             # (each slider gets its own Layout: hiding one must not hide the others)
-            controls[k] = _slider(label, v, lo, hi, st)
-        controls["angle"] = _angle("angle", 0)
+            controls[k] = _slider(label, start.get(k, v), lo, hi, st)
+        controls["angle"] = _angle("angle", start.get("angle", 0))
+        frame_poses(self.scene, self._end_poses(controls))
+        self.view = LiveView(self.scene)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.extra = W.HTML()
 
@@ -823,6 +1045,19 @@ class BasicTransformView(_Demo):
 
         self._finish(controls, update, [self.matrix, self.extra])
 
+    @staticmethod
+    def _end_poses(controls) -> list:
+        """Every kind with each of its sliders at both ends (the others at their defaults)."""
+        poses, c = [], BasicTransformController()
+        for kind, names in BasicTransformController.KINDS.items():
+            for name in names:
+                w = controls[name]
+                for v in _sweep(w, 12 if name == "angle" else 1):
+                    c.params = dict(BasicTransformController.DEFAULTS)
+                    c.set(kind=kind, **{name: v})
+                    poses.append({"plane": c.scene_matrix})
+        return poses
+
 
 class PivotView(_Demo):
     """Rotation about a point: ``T(p)·R·T(−p)``; the faint aircraft turns about the origin instead."""
@@ -834,18 +1069,27 @@ class PivotView(_Demo):
         from .widgets import MatrixDisplay
 
         self.controller = PivotController(pivot_x, np.radians(angle_deg))
-        self.scene, models = _base_scene(azimuth=0.0, elevation=65.0, distance=9.5)
+        self.scene, models = _base_scene(azimuth=0.0, elevation=50.0)
         import pyvista as pv
 
-        plane = models.aircraft(1.6)
+        plane = models.aircraft(2.0)
         self.scene.add_mesh(plane, name="ghost", opacity=0.3)
         self.scene.add_mesh(plane, name="plane")
+        self.scene.add_world_axes("origin")  # thin, tips beyond the aircraft at the origin
         pin = models.colored(pv.Cylinder(center=(0, 0, 0), direction=(0, 1, 0), radius=0.08,
                                          height=2.0), "nose")
         self.scene.add_mesh(pin, name="pivot")
-        self.view = LiveView(self.scene)
-        px = _slider("pivot x", pivot_x, -3.0, 3.0, 0.1)
+        # the aircraft's origin runs around a circle of radius |p| about the pivot
+        self.scene.add_mesh(_unit_circle_xz(), name="path", color="#9a9a9a", line_width=1)
+        px = _slider("pivot x", pivot_x, -2.0, 2.0, 0.1)
         angle = _angle("rotate y", angle_deg)
+        poses, c0 = [], PivotController()
+        for p in (px.min, px.max):
+            for a in _sweep(angle):
+                c0.set(pivot_x=p, angle=a)
+                poses.append(c0.matrices)
+        frame_poses(self.scene, poses)
+        self.view = LiveView(self.scene)
         self.matrix = MatrixDisplay(self.controller.matrix, label="M", digits=3)
         self.factors = W.HTML()
 
@@ -863,14 +1107,28 @@ class PivotView(_Demo):
 
 
 def _stack_below(panel, *widgets):
-    """The panel with ``widgets`` underneath, still a Panel (PNG + fixed text for nbval)."""
+    """The panel with ``widgets`` underneath, still a Panel (PNG + fixed text for nbval).
+
+    Its static fallback (GitHub, nbconvert, no kernel) is the inner panel's
+    (picture beside the controls' state) with the state of ``widgets`` under
+    it, e.g. the M (a) / M (b) matrices of :class:`PlacementView`.
+    """
     import ipywidgets as W
 
-    from .widgets import Panel
+    from .widgets import Panel, controls_html
 
-    outer = Panel(panel._gt_view, [panel, *widgets],
-                  layout=W.Layout(display="flex", flex_flow="column", align_items="flex-start"))
+    class StackedPanel(Panel):
+        def static_html(self, png_b64=None):
+            below = controls_html(self._gt_below)
+            return ('<div class="gt-static-stack" style="display:flex;flex-direction:column;'
+                    f'align-items:flex-start">{self._gt_inner.static_html(png_b64)}'
+                    f'<div style="padding:6px 0 0 0">{below}</div></div>')
+
+    outer = StackedPanel(panel._gt_view, [panel, *widgets],
+                         layout=W.Layout(display="flex", flex_flow="column",
+                                         align_items="flex-start"))
     outer._gt_controls = panel._gt_controls
+    outer._gt_inner, outer._gt_below = panel, list(widgets)
     return outer
 
 
@@ -896,8 +1154,7 @@ class PlacementView(_Demo):
 
         self.controller = PlacementController(np.radians(heading_deg), np.radians(pitch_deg),
                                               np.radians(roll_deg), (x, 0.0, 0.0))
-        self.scene, models = _base_scene(azimuth=120.0, elevation=25.0, distance=10.5,
-                                         focal_point=(1.2, 0.3, 0.0))
+        self.scene, models = _base_scene(azimuth=120.0, elevation=25.0)
         s = self.scene
         s.add_mesh(models.colored(pv.Plane(direction=(1, 0, 0), i_size=4.4, j_size=4.4),
                                   (150, 90, 200)), name="yz_plane", opacity=0.12)
@@ -905,16 +1162,25 @@ class PlacementView(_Demo):
                                   (40, 170, 190)), name="xz_plane", opacity=0.12)
         s.add_mesh(models.aircraft(2.0), name="plane")
         s.add_mesh(models.axes_triad(1.6, labels=False), name="ghost")  # route (b): X, Y, Z
+        s.add_world_axes("origin", scale=2.5)  # thin, tips beyond the FIGURE 11-12 arrows
         unit = models.arrow((0, 0, 0), (0, 0, 1), shaft_radius=0.025, tip_radius=0.07,
                             tip_length=0.12)
         for name, colour in (("direction", (255, 127, 14)), ("yz", (150, 90, 200)),
                              ("xz", (40, 170, 190))):
             s.add_mesh(models.colored(unit, colour), name=name)
-        self.view = LiveView(s)
         heading = _angle("heading", heading_deg)
         pitch = _angle("pitch", pitch_deg, -90, 90)
         roll = _angle("roll", roll_deg)
         px = _slider("position x", x, -1.0, 4.0, 0.1)
+        # any orientation is reachable: the aircraft and route (b)'s triad sweep a ball about
+        # the position (x at both ends), the FIGURE 11-12 arrows one about the origin
+        r = max(reach(s.meshes["plane"]), reach(s.meshes["ghost"]))
+        balls = [sphere_points((xv, 0.0, 0.0), r) for xv in (px.min, px.max)]
+        c0 = PlacementController()
+        balls.append(sphere_points((0.0, 0.0, 0.0), np.linalg.norm(
+            c0.arrows()["direction"][1]) * reach(s.meshes["direction"])))
+        frame_poses(s, [self.pose(c0)], extra=np.vstack(balls))
+        self.view = LiveView(s)
         self.matrix_a = MatrixDisplay(label="M (a)", digits=3)
         self.matrix_b = MatrixDisplay(label="M (b)", digits=3)
         self.text = W.HTML()
@@ -922,22 +1188,60 @@ class PlacementView(_Demo):
         def update(heading, pitch, roll, x):
             c = self.controller
             c.set(heading=heading, pitch=pitch, roll=roll, x=x)
-            for name, M in c.matrices.items():
+            for name, M in self.pose(c).items():
                 s.set_matrix(name, M)
             for name, (start, vec) in c.arrows().items():
-                s.set_matrix(name, arrow_matrix(start, vec))
                 s.set_visible(name, bool(np.linalg.norm(vec) > 1e-6))
             self.matrix_a.matrix = c.route_a.matrix
             self.matrix_b.matrix = c.route_b
-            lines = [_html.escape(t) for t in c.angles_lines()]
-            if c.note:
-                lines.append(f"⚠ {_html.escape(c.note)}")
-            self.text.value = "<small>" + "<br>".join(lines) + "</small>"
+            self.text.value = self.text_html()
 
         self._finish({"heading": heading, "pitch": pitch, "roll": roll, "x": px}, update,
                      [self.text])
         self.matrix_a.layout.margin = "0 24px 0 0"
         self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b]))
+
+    @staticmethod
+    def pose(c) -> dict:
+        """Actor matrices for a controller state: aircraft, route (b)'s triad, the arrows."""
+        out = dict(c.matrices)
+        for name, (start, vec) in c.arrows().items():
+            out[name] = arrow_matrix(start, vec)
+        return out
+
+    def text_html(self) -> str:
+        """The angles, then a note (not a warning: nothing failed) at a singular direction."""
+        c = self.controller
+        lines = [_html.escape(t).replace("  ", "&nbsp;&nbsp;") for t in c.angles_lines()]
+        for note in (c.note, c.up_note):
+            if note:
+                lines.append('<span class="gt-note" style="color:#6a4c00">note: '
+                             f"{_html.escape(note)}</span>")
+        return "<small>" + "<br>".join(lines) + "</small>"
+
+
+class ObjectSpaceView(_Demo):
+    """FIGURE 10(a): the aircraft in its own object space, with its axes; no sliders, drag to orbit.
+
+    The triad is the object's x (red), y (green), z (blue) axes, long enough
+    to stick out of the model: z leaves through the nose, y runs up past the
+    tail fin, x out of the red (+x, port) wing tip.
+    """
+
+    def __init__(self):
+        from . import layout, models
+        from .live import LiveView
+        from .scene import Scene
+
+        self.scene = Scene(azimuth=-50.0, elevation=22.0)
+        self.scene.add_mesh(models.aircraft(2.0), name="plane", opacity=0.85)
+        self.scene.add_mesh(models.axes_triad(1.9), name="axes")
+        self.tags = [_Tag(self.scene, "tag_nose", "nose: +z", (0.0, -0.45, 1.0), (0.75, 0.35, 0.0)),
+                     _Tag(self.scene, "tag_up", "up: +y", (0.0, 1.0, -0.75), (0.1, 0.45, 0.1))]
+        frame_poses(self.scene, [{}], fill=0.85)
+        self.view = LiveView(self.scene)
+        self.controls = {}
+        self.panel = layout(self.view, [])
 
 
 class PoseView(_Demo):
@@ -957,6 +1261,7 @@ class PoseView(_Demo):
         from .scene import check_matrix
 
         self.scene, models = _base_scene(azimuth=-40.0, elevation=25.0, distance=11.0)
+        self.scene.add_world_axes("origin", scale=1.5)
         try:
             M, problem = check_matrix(M, "your matrix"), ""
         except ValueError as exc:
