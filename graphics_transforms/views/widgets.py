@@ -432,6 +432,7 @@ class Reveal(W.VBox):
         self.button.add_class("gt-reveal")
         self.output = W.Output()
         self.status = StatusLine()
+        kwargs.setdefault("layout", W.Layout(align_items="flex-start"))
         super().__init__(children=[self.button, self.output, self.status], **kwargs)
         self._action = action
         self._thread = threading.get_ident()
