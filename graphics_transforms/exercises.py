@@ -337,8 +337,8 @@ def check_bool(answer, expected: bool, why: str = "") -> Feedback:
 
 
 ROTATION_SIGN_MSG = (
-    "this turns the other way: a positive angle turns counter-clockwise looking from "
-    "the + end of the axis toward the origin (right-hand rule); flip the angle's sign"
+    "this turns the wrong way: flip the angle's sign (a positive angle turns "
+    "counter-clockwise seen from the + end of the axis)"
 )
 WRONG_AXIS_MSG = "this is a turn about {axis}, not about {right}: use rotate_{right_short}"
 
