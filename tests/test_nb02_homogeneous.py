@@ -539,3 +539,14 @@ def test_static_fallback_shows_the_matrices_under_the_view():
     assert "heading" in html  # the sliders' state
     html = h.PivotView()._repr_mimebundle_()["text/html"]
     assert "T(p)" in html and "T(−p)" in html
+
+
+def test_static_fallback_lists_only_the_sliders_on_show():
+    demo = h.BasicTransformView("uniform scale via w (EQ 11)", s=2.0)
+    html = demo._repr_mimebundle_()["text/html"]
+    assert "S, w = 1/S" in html and "transform" in html
+    assert ">tx<" not in html and ">sx<" not in html and "angle" not in html
+    demo.controls["kind"].value = "translate (EQ 9)"
+    html = demo._repr_mimebundle_()["text/html"]
+    assert "tx" in html and "S, w = 1/S" not in html
+    assert demo._repr_mimebundle_()["text/plain"].startswith("[3D view 480×360 with 11 control(s)")

@@ -724,8 +724,8 @@ class _Demo:
 
         self.controls = controls
         self.update = connect(controls, callback, self.view)
-        self.panel = layout(self.view, [*controls.values(), *extra_widgets], side=side,
-                            width=_COLUMN_WIDTH)
+        self.panel = _shown_only(layout(self.view, [*controls.values(), *extra_widgets],
+                                        side=side, width=_COLUMN_WIDTH))
 
     def _repr_mimebundle_(self, **kwargs):
         return self.panel._repr_mimebundle_(**kwargs)
@@ -1104,6 +1104,30 @@ class PivotView(_Demo):
 
         self._finish({"pivot_x": px, "angle": angle}, update, [self.matrix])
         self.panel = _stack_below(self.panel, self.factors)
+
+
+def _shown_only(panel):
+    """``panel`` rebuilt so its static fallback lists only the controls on show.
+
+    (:class:`BasicTransformView` hides the sliders its transform does not use;
+    the shared fallback would list them all.) Same children, view and layout.
+    """
+    from .widgets import Panel
+
+    class ShownOnlyPanel(Panel):
+        def static_html(self, png_b64=None):
+            every = self._gt_controls
+            self._gt_controls = [w for w in every
+                                 if getattr(getattr(w, "layout", None), "display", None) != "none"]
+            try:
+                return super().static_html(png_b64)
+            finally:
+                self._gt_controls = every
+
+    out = ShownOnlyPanel(panel._gt_view, list(panel.children), layout=panel.layout)
+    out._gt_controls = panel._gt_controls
+    out._gt_side = getattr(panel, "_gt_side", "right")
+    return out
 
 
 def _stack_below(panel, *widgets):
