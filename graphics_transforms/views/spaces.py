@@ -540,6 +540,7 @@ class ImagePanel:
         cell_w, cell_h = left + w / dpi + right, top + h / dpi + bottom
         fw, fh = (cell_w, n * cell_h) if stacked else (n * cell_w, cell_h)
         self.fig = _new_figure(fw, fh, dpi * scale)  # inches fixed: pixels and fonts scale
+        self._cell_px = (int(round(cell_w * dpi * scale)), int(round(cell_h * dpi * scale)))
         self.axes = []
         for i in range(n):
             x0 = (0 if stacked else i * cell_w) + left
@@ -878,13 +879,19 @@ class SpacesDemo:
         return view
 
     def snapshot(self) -> "Snapshot":
-        """The world view, the image-space pictures and the note as they are now (static).
+        """The world view, the package's image-space picture and the note as they are now.
 
-        For cells that move the sliders: their output keeps showing what that
-        cell did even after later cells move the demo on.
+        Static: for cells that move the sliders, their output keeps showing what
+        that cell did even after later cells move the demo on.
         """
-        return Snapshot(_compose_png([self.view.image.value, self.panel.png()], vertical=True),
-                        self.note.message, self.note.value)
+        from PIL import Image
+
+        im = Image.open(io.BytesIO(self.panel.png()))
+        cw, ch = self.panel._cell_px  # the first picture only (the package's projection)
+        buf = io.BytesIO()
+        im.crop((0, 0, min(cw, im.width), min(ch, im.height))).save(buf, format="PNG")
+        return Snapshot(_compose_png([self.view.image.value, buf.getvalue()]), self.note.message,
+                        self.note.value)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.layout._repr_mimebundle_(**kwargs)
