@@ -15,6 +15,13 @@ Degenerate slider positions (EYE on COI, looking straight along the up hint,
 near ≥ far) never raise and never put a NaN into a scene: the controller keeps
 its last valid state and says why in :attr:`SpacesController.note`.
 
+:class:`SpacesDemo` is the notebook's whole live demo in one object (world
+view with the sliders beside it, image space below, a status note); a
+rejected position only changes the note (:func:`show_note`: a note, not an
+error). :meth:`SpacesDemo.closeup` adds a second world view with its own
+camera (later cells never turn the demo's view), :meth:`SpacesDemo.snapshot`
+a static picture of the moment for cells that move the sliders.
+
 Also here: :func:`pipeline_diagram` (FIGURE 8 with a vertex's coordinates at
 every stage) and the exercise checkers of notebook 01.
 """
