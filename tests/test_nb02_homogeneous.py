@@ -475,12 +475,15 @@ def test_order_view_names_each_order_in_3d_and_keeps_coordinates_whole():
         tags = {t.actor.GetInput(): np.array(t.actor.GetPosition()) for t in demo.tags.values()}
         assert set(tags) == {"T·R", "R·T"}
         # each name sits above the aircraft its order places, whichever is solid
-        np.testing.assert_allclose(tags["T·R"], c.TR[:3, 3] + [0, 0.9, 0], atol=1e-12)
-        np.testing.assert_allclose(tags["R·T"], c.RT[:3, 3] + [0, 0.9, 0], atol=1e-12)
+        np.testing.assert_allclose(tags["T·R"], gt.transform_points(c.TR, [0, 0.9, 0.45]), atol=1e-12)
+        np.testing.assert_allclose(tags["R·T"], gt.transform_points(c.RT, [0, 0.9, -0.45]), atol=1e-12)
         html = demo.caption.value
         for o in c.ORDERS:
             assert f'<span style="white-space:nowrap">{o} puts the origin at {c.where(o)}</span>' in html
         assert f"solid: <b>{order}</b>" in html
+    demo.controls["distance"].value = 0.0  # the poses coincide, the names do not
+    assert np.linalg.norm(demo.tags["tag_TR"].actor.GetPosition()
+                          - np.array(demo.tags["tag_RT"].actor.GetPosition())) > 0.8
 
 
 def test_basic_transform_view_starts_where_told():
@@ -550,3 +553,10 @@ def test_static_fallback_lists_only_the_sliders_on_show():
     html = demo._repr_mimebundle_()["text/html"]
     assert "tx" in html and "S, w = 1/S" not in html
     assert demo._repr_mimebundle_()["text/plain"].startswith("[3D view 480×360 with 11 control(s)")
+
+
+def test_placement_gamma_at_180_prints_one_way():
+    c = h.PlacementController(np.radians(-180), np.radians(90), 0.0)
+    text = c.angles_text()
+    assert "-180.00°" not in text and "about the nose): 180.00°" in text
+    assert "= 180.00° that levels the wings" in text

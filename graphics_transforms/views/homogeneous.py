@@ -369,9 +369,16 @@ class PlacementController:
     - route (b), ``axes``: :func:`~graphics_transforms.placement.frame_from_direction`
       — the unit axes into the columns (EQ 16).
 
+    The roll slider and route (a)'s third rotation γ are different angles:
+    the roll is measured from wings level, γ from wherever the two projection
+    rotations left the wings; ``γ = level_gamma + roll`` (wrapped), and
+    :meth:`angles_lines` prints both.
+
     ``difference`` is ``max |M_a − M_b|`` (zero up to rounding). A nose along
     ±x has no y-z projection (FIGURE 11's angle is undefined); route (a) then
-    takes that angle as 0 and ``note`` says so.
+    takes that angle as 0 and ``note`` says so. A nose along ±y (pitch ±90°)
+    is parallel to the usual up hint +y, route (b)'s singular case:
+    ``up_note`` says so (the up used comes from the heading, so nothing fails).
     """
 
     def __init__(self, heading=np.radians(40), pitch=np.radians(25), roll=0.0, position=(1.0, 0.5, 0.0)):
@@ -445,8 +452,11 @@ class PlacementController:
 
     def angles_lines(self) -> list:
         a = self.route_a
-        x, y, g = (np.degrees(v) for v in (a.x_angle, a.y_angle, a.roll))
-        g0, r = np.degrees(self.level_gamma), np.degrees(self.roll)
+        x, y = (np.degrees(v) for v in (a.x_angle, a.y_angle))
+        # γ and γ_level as shown: wrapped to (-180°, 180°], so ±180° always prints as 180.00°
+        g, g0 = (180.0 if abs(v + 180.0) < 5e-3 else v
+                 for v in (np.degrees(float(_wrap(a.roll))), np.degrees(self.level_gamma)))
+        r = np.degrees(self.roll)
         return [f"x angle (FIGURE 11): {_deg(x)}",
                 f"y angle (FIGURE 12): {_deg(y)}",
                 f"γ, route (a)'s third rotation (about the nose): {_deg(g)}",
@@ -945,8 +955,9 @@ class OrderView(_Demo):
         # R·T's path: its origin runs around a circle of radius |t| about the world origin
         self.scene.add_mesh(_unit_circle_xz(), name="path", color="#9a9a9a", line_width=1)
         # the name of each order, in the view, above the aircraft it places
-        self.tags = {key: _Tag(self.scene, key, order, (0.0, 0.9, 0.0))
-                     for order, key in (("T·R", "tag_TR"), ("R·T", "tag_RT"))}
+        # (over the nose for T·R, over the tail for R·T: apart even when the poses coincide)
+        self.tags = {key: _Tag(self.scene, key, order, (0.0, 0.9, dz))
+                     for order, key, dz in (("T·R", "tag_TR", 0.45), ("R·T", "tag_RT", -0.45))}
         angle = main_slider(_angle("rotate y", angle_deg))
         dist = _slider("translate x", distance, 0.0, 4.0, 0.25)
         poses, c0 = [], OrderController()
