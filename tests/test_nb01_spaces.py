@@ -499,6 +499,31 @@ def test_image_panel_scale_and_side_by_side(spaces_demo):
     assert ticks and ticks[0].get_fontsize() >= 7  # points; 1.5x the dpi: about 12 screen px
 
 
+def test_demo_layout_fits_jupyterlab_with_the_file_browser_open(spaces_demo):
+    """1280 px browser window, file browser open: the output area is about 840 px wide.
+
+    The 3D view and one column of controls must fit side by side; the second column wraps
+    under the first, the controls under the view when narrower (1024 px), and the
+    image-space picture shrinks to the output area instead of being cut at the right.
+    """
+    (box,) = spaces_demo.layout.children
+    top, pw = box.children
+    left, right_box = top.children
+    cols_box = right_box.children[0]
+    px = lambda v: int(v.removesuffix("px"))  # noqa: E731
+    assert top.layout.flex_flow == "row wrap" and cols_box.layout.flex_flow == "row wrap"
+    col_w = [px(c.layout.width) for c in cols_box.children]
+    assert len(col_w) == 2 and max(col_w) <= 280
+    for col in cols_box.children:  # every control fits inside its column
+        assert all(px(w.layout.width) <= px(col.layout.width) for w in col.children)
+    basis = px(right_box.layout.flex.split()[2])
+    assert px(right_box.layout.min_width) == basis >= max(col_w)  # shrinks to one column
+    view_w = px(spaces_demo.view.image.layout.width)
+    assert view_w >= 400  # the 3D view keeps its size
+    assert view_w + basis + 8 <= 840  # view and one column side by side in ~840 px
+    assert pw.layout.max_width.startswith("calc(100%") and pw.layout.height == "auto"
+
+
 def test_demo_static_fallback_has_the_controls_state_and_image_space(spaces_demo):
     bundle = spaces_demo._repr_mimebundle_()
     html = bundle["text/html"]

@@ -713,6 +713,10 @@ def spaces_controls(ctl: SpacesController) -> dict:
     return c
 
 
+#: Width of one column of controls (a slider is 265 px: description, track, readout).
+COLUMN_PX = 272
+
+
 def control_columns(controls: dict) -> list[list]:
     """The widgets of :func:`spaces_controls` in two columns: EYE, up hint, COI | lens, pixel."""
     return [[controls[k] for k in ("eye_x", "eye_y", "eye_z", "up", "coi_x", "coi_y", "coi_z")],
@@ -763,6 +767,12 @@ def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
     Returns a ``views.Panel`` whose static PNG (what nbconvert, GitHub and an
     unexecuted notebook show) has the world view above the image-space
     pictures. Make it the last expression of the cell.
+
+    Live, nothing is cut at the right edge: the columns of controls wrap under
+    each other when the space beside the view holds only one (JupyterLab at
+    1280 px with the file browser open), the controls wrap under the view when
+    not even one fits (1024 px), and the image-space picture shrinks to the
+    output area's width.
     """
     import ipywidgets as W
 
@@ -770,12 +780,23 @@ def spaces_layout(view, panel: ImagePanel, control_columns, note=None):
 
     left = W.VBox([view.image, view.status], layout=W.Layout(flex="0 0 auto"))
     pw = panel.widget
+    # never wider than the output area: scaled down (aspect kept) rather than cut at the right
     pw.layout = W.Layout(flex="0 0 auto", width=f"{panel.png_size[0]}px",
-                         height=f"{panel.png_size[1]}px", object_fit="contain")
-    cols = [W.VBox(list(c), layout=W.Layout(width="272px", flex="0 0 auto")) for c in control_columns]
-    right = [W.HBox(cols)] + ([note] if note is not None else [])
-    right_box = W.VBox(right, layout=W.Layout(flex="0 1 auto", padding="4px 0 0 8px"))
-    top = W.HBox([left, right_box], layout=W.Layout(align_items="flex-start"))
+                         max_width="calc(100% - 4px)",  # its 2 px margins
+                         height="auto", object_fit="contain")
+    # Nothing may be cut at the right edge (JupyterLab at 1280 px with the file browser open
+    # leaves about 840 px: the view and one column). The columns wrap under each other when
+    # the box beside the view is too narrow for both; the whole box wraps under the view when
+    # not even one column fits beside it (flex-basis: one column, so it shrinks before it wraps).
+    cols = [W.VBox(list(c), layout=W.Layout(width=f"{COLUMN_PX}px", flex="0 0 auto"))
+            for c in control_columns]
+    right = [W.HBox(cols, layout=W.Layout(flex_flow="row wrap"))]
+    right += [note] if note is not None else []
+    right_box = W.VBox(right, layout=W.Layout(flex=f"1 1 {COLUMN_PX + 8}px",
+                                              min_width=f"{COLUMN_PX + 8}px",
+                                              padding="4px 0 0 8px"))
+    top = W.HBox([left, right_box], layout=W.Layout(flex_flow="row wrap",
+                                                    align_items="flex-start"))
     box = W.VBox([top, pw])
 
     class _SpacesPanel(Panel):
