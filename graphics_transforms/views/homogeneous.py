@@ -926,10 +926,9 @@ class ConventionsView(_Demo):
         self.panel = W.VBox([W.HBox([mode, angle]), self.html])
 
     def _repr_mimebundle_(self, **kwargs):
-        data = self.panel._repr_mimebundle_(**kwargs) or {}
-        if isinstance(data, tuple):
-            data = data[0]
-        data = dict(data)
+        from .widgets import widget_bundle
+
+        data = widget_bundle(self.panel, live_only=False, **kwargs)
         p = self.controller
         data["text/plain"] = (f"column: P' = {np.round(p.column_result, 3).tolist()}   "
                               f"row: P' = {np.round(p.row_result, 3).tolist()}")

@@ -278,6 +278,21 @@ def _row(desc: str, value_html: str, bar: str = "") -> str:
             f'{bar}<b>{value_html}</b></div>')
 
 
+def widget_bundle(widget, *, live_only: bool = True, **kwargs) -> dict:
+    """The widget-view mime bundle of ``widget`` as a plain dict.
+
+    With ``live_only`` (default) it is empty unless a frontend can show widgets
+    (see :func:`environment`): static fallbacks then add ``image/png`` /
+    ``text/html`` / ``text/plain`` to it.
+    """
+    if live_only and environment()["mode"] != "live":
+        return {}
+    data = W.Widget._repr_mimebundle_(widget, **kwargs) or {}
+    if isinstance(data, tuple):
+        data = data[0]
+    return dict(data)
+
+
 def controls_html(controls) -> str:
     """Static HTML of widgets' current state (no kernel needed to read it).
 
@@ -369,13 +384,7 @@ class Panel(W.Box):
         return f'<div class="gt-static-panel" style="{box}">{img}{col}</div>'
 
     def _repr_mimebundle_(self, **kwargs):
-        if environment()["mode"] == "live":
-            data = super()._repr_mimebundle_(**kwargs) or {}
-            if isinstance(data, tuple):
-                data = data[0]
-            data = dict(data)
-        else:
-            data = {}
+        data = widget_bundle(self, **kwargs)
         png = self._gt_view.png_base64()
         data["image/png"] = png
         data["text/html"] = self.static_html(png)
@@ -472,13 +481,7 @@ class Reveal(W.VBox):
         return f"[button {self.button.description!r}: click it in JupyterLab to reveal]"
 
     def _repr_mimebundle_(self, **kwargs):
-        if environment()["mode"] == "live":
-            data = super()._repr_mimebundle_(**kwargs) or {}
-            if isinstance(data, tuple):
-                data = data[0]
-            data = dict(data)
-        else:
-            data = {}
+        data = widget_bundle(self, **kwargs)
         data["text/html"] = (
             f'<div class="gt-static-reveal">{controls_html([self.button, self.output])}'
             + ("" if self.revealed else
