@@ -18,6 +18,8 @@ CITING_MODULES = {
     "graphics_transforms.camera",
     "graphics_transforms.orthonormal",
     "graphics_transforms.exercises",
+    "graphics_transforms.exercises.spaces",
+    "graphics_transforms.exercises.homogeneous",
 }
 
 
@@ -66,7 +68,9 @@ def _citing_objects():
     for mod_name in sorted(CITING_MODULES):
         mod = importlib.import_module(mod_name)
         for name in mod.__all__:
-            yield f"{mod_name}.{name}", getattr(mod, name)
+            obj = getattr(mod, name)
+            if callable(obj):  # data (RIGID_CASES) has no docstring of its own
+                yield f"{mod_name}.{name}", obj
 
 
 @pytest.mark.parametrize("qualname, obj", list(_citing_objects()), ids=lambda x: x if isinstance(x, str) else "")

@@ -183,7 +183,7 @@ _LAZY = {
     "plot_error_curve": "plots",
     "plot_angle_paths": "plots",
     "house_style": "plots",
-    "ERRORS": "live",
+    "ERRORS": "_runtime",
 }
 _SUBMODULES = {"models", "scene", "live", "widgets", "controllers", "plots"}
 

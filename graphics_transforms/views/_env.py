@@ -16,7 +16,7 @@ __all__ = ["setup", "environment"]
 #: browser" (JupyterLab / Notebook 7 / nbclassic set JPY_SESSION_NAME).
 FRONTEND_ENV_VARS = ("JPY_SESSION_NAME", "VSCODE_PID")
 #: Words in the parent process's command line that mean "no frontend".
-HEADLESS_PARENTS = ("nbconvert", "nbclient", "pytest", "papermill", "nbval")
+HEADLESS_PARENTS = ("nbconvert", "nbclient", "pytest", "papermill", "nbval", "nbgrader")
 
 DEFAULT_SIZE = (480, 360)
 

@@ -33,11 +33,34 @@ import numpy as np
 
 from .. import placement as _pl
 from .. import transforms as _t
-from ..exercises import (
-    REVERSED_MSG,
-    Feedback,
-    check_array,
-    common_matrix_mistakes,
+from .demo import (  # noqa: F401  shared demo plumbing (also used by the other notebooks' modules)
+    _DESC_WIDTH,
+    _SLIDER_WIDTH,
+    Demo as _Demo,
+    Tag as _Tag,
+    angle_control as _angle,
+    arrow_matrix,
+    base_scene as _base_scene,
+    camera_axes,
+    equation_html,
+    fmt_number as _fmt,
+    frame_poses,
+    matrix_text,
+    number_control as _slider,
+    projected_points,
+    reach,
+    shown_only as _shown_only,
+    sphere_points,
+    stack_below as _stack_below,
+    sweep_values as _sweep,
+    unit_circle_xz as _unit_circle_xz,
+)
+# notebook 02's checkers live in the exercises package; re-exported for the notebook
+from ..exercises.homogeneous import (  # noqa: F401
+    RIGID_CASES,
+    check_composition,
+    check_pose,
+    check_rigid_classifier,
 )
 
 __all__ = [
@@ -64,33 +87,6 @@ __all__ = [
     "check_rigid_classifier",
     "RIGID_CASES",
 ]
-
-
-def _fmt(x: float, digits: int = 3) -> str:
-    v = round(float(x), digits)
-    return f"{0.0 if v == 0 else v:g}"
-
-
-def equation_html(*parts, digits: int = 3) -> str:
-    """One line of matrices and words: strings are shown as text, arrays as matrices.
-
-    ``equation_html("P′ =", M, P)`` lays out ``P′ = [M] [P]`` with
-    :func:`~graphics_transforms.views.matrix_html` (an HTML table, no MathJax),
-    for an ``ipywidgets.HTML``. A 1-D array is a column; pass ``v[None, :]``
-    for a row.
-    """
-    from .widgets import matrix_html
-
-    cells = []
-    for p in parts:
-        if isinstance(p, str):
-            cells.append(f'<span style="padding:0 4px;font-family:serif;font-size:15px;'
-                         f'white-space:nowrap">'
-                         f'{_html.escape(p)}</span>')
-        else:
-            cells.append(matrix_html(p, digits))
-    return ('<div class="gt-equation" style="display:flex;align-items:center;'
-            f'flex-wrap:nowrap;gap:2px;margin:4px 0">{"".join(cells)}</div>')
 
 
 # --------------------------------------------------------------------------- EQ 5 / EQ 7
@@ -530,375 +526,6 @@ def plot_projections(direction, ax=None):
     return fig
 
 
-# --------------------------------------------------------------------------- exercises
-
-
-def check_composition(answer, *, scale_xyz, angle, offset) -> Feedback:
-    """Exercise 1: M that scales by ``scale_xyz``, then rotates ``angle`` about y, then translates.
-
-    Right answer ``T(offset) · Ry(angle) · S(scale_xyz)`` (EQ 6: rightmost
-    first). Names: the transpose (row vectors, EQ 7), the reversed order
-    ``S·Ry·T``, other wrong orders, degrees passed as radians, a wrong sign.
-    """
-
-    def build(theta):
-        return _t.compose(_t.translate(offset), _t.rotate_y(theta), _t.scale(*scale_xyz))
-
-    S, R, T = _t.scale(*scale_xyz), _t.rotate_y(angle), _t.translate(offset)
-    mistakes = common_matrix_mistakes(
-        build, angle, reversed_build=lambda th: _t.compose(S, _t.rotate_y(th), T))
-    mistakes[REVERSED_MSG + "; you wrote S·R·T"] = mistakes.pop(REVERSED_MSG)
-    mistakes[
-        "the rotation acts after the translation (R·T·S): the aircraft swings about the "
-        "world origin instead of turning in place"] = _t.compose(R, T, S)
-    mistakes[
-        "the scale acts last (T·S·R or S·T·R): a non-uniform scale after the rotation "
-        "stretches along the world axes, not the aircraft's"] = _t.compose(T, S, R)
-    mistakes["the translation is scaled too (S·T·R)"] = _t.compose(S, T, R)
-    mistakes["the translation is missing"] = _t.compose(R, S)
-    return check_array(answer, build(angle), mistakes=mistakes, name="your matrix")
-
-
-def check_pose(answer, *, nose, up_hint, position) -> Feedback:
-    """Exercise 2: the 4×4 that places the aircraft (EQ 16): columns X, Y, Z, position.
-
-    Names: axes written as rows (the transpose), a left-handed X (``Z × up``),
-    the raw up hint used as Y (not orthogonal to the nose), a missing or
-    rotated translation (``R·T(p)``, the reversed order), the nose pointing
-    backwards, axes not normalised.
-    """
-    right = _pl.frame_from_direction(nose, up_hint, position)
-    R = right.copy()
-    R[:3, 3] = 0.0
-    Z = right[:3, 2]
-    up = np.asarray(up_hint, dtype=float)
-    X_raw, Y_raw = np.cross(up, Z), np.cross(Z, np.cross(up, Z))
-    mistakes = {}
-    rows = right.copy()
-    rows[:3, :3] = right[:3, :3].T
-    mistakes["the axes are written as rows, not columns: EQ 16 puts X, Y, Z in the "
-             "columns of M (X = M·x is M's first column)"] = rows
-    left = right.copy()
-    left[:3, 0] *= -1
-    mistakes["X points the wrong way (Z × up instead of up × Z): the frame is left-handed, "
-             "a reflection; check X × Y = Z"] = left
-    raw = right.copy()
-    raw[:3, 1] = up / np.linalg.norm(up)
-    mistakes["Y is the raw up hint, which is not perpendicular to the nose: use Y = Z × X"] = raw
-    mistakes[REVERSED_MSG + ": R·T(p) rotates the translation too; "
-             "the position goes in the last column as it is (T(p)·R)"] = _t.compose(
-        R, _t.translate(position))
-    mistakes["the position is missing from the last column"] = R
-    back = _pl.frame_from_direction(-np.asarray(nose, dtype=float), up_hint, position)
-    mistakes["the nose points backwards: Z = unit(target - position), not position - target"] = back
-    unnorm = right.copy()
-    unnorm[:3, 0], unnorm[:3, 1], unnorm[:3, 2] = X_raw, Y_raw, np.asarray(nose, dtype=float)
-    mistakes["the axes are not unit length: normalise X, Y and Z (EQ 16 needs unit axes)"] = unnorm
-    fb = check_array(answer, right, mistakes=mistakes, name="your matrix")
-    if not fb and fb.message.startswith("not quite"):
-        a = np.asarray(answer, dtype=float)
-        if a.shape == (4, 4):
-            report = _pl.rigid_motion_report(a)
-            if not report.rigid:
-                return Feedback(False, f"{fb.message}; and it is {report}")
-    return fb
-
-
-def _rigid_cases():
-    Rt = _t.compose(_t.translate(1.0, 2.0, 3.0), _t.rotate_axis([1.0, 1.0, 0.0], 0.7))
-    shear = np.eye(4)
-    shear[0, 1] = 0.5
-    noisy = _t.rotate_z(0.4)
-    noisy[:3, :3] += 1e-9
-    persp = np.eye(4)
-    persp[3, 2] = -1.0
-    persp[3, 3] = 0.0
-    return [
-        ("a rotation and a translation", Rt, True),
-        ("the same matrix in row-vector form (transposed, EQ 7)", Rt.T, False),
-        ("a rotation with rounding noise of 1e-9", noisy, True),
-        ("the identity (EQ 4)", _t.identity(), True),
-        ("a uniform scale by 2 (EQ 10)", _t.scale(2.0), False),
-        ("a uniform scale through w (EQ 11)", _t.homogeneous_scale(2.0), False),
-        ("a mirror: scale(1, 1, -1)", _t.scale(1.0, 1.0, -1.0), False),
-        ("a shear", shear, False),
-        ("rotate_z(90), an angle meant in degrees but taken as radians (a wrong angle, "
-         "yet still a rotation, so rigid)", _t.rotate_z(90.0), True),
-        ("a perspective matrix (bottom row 0 0 -1 0)", persp, False),
-    ]
-
-
-#: The matrices :func:`check_rigid_classifier` tries: ``(description, M, rigid?)``.
-RIGID_CASES = _rigid_cases()
-
-
-def check_rigid_classifier(func) -> Feedback:
-    """Exercise 3: ``func(M) -> bool`` must decide whether a 4×4 is a rigid motion.
-
-    Runs ``func`` on :data:`RIGID_CASES` (rigid motions, the transposed one,
-    scales, the EQ 11 scale through w, a mirror, a shear, rounding noise, a
-    perspective matrix) and names the first case it gets wrong, with the
-    reason from :func:`~graphics_transforms.placement.rigid_motion_report`.
-    """
-    for desc, M, expected in RIGID_CASES:
-        try:
-            got = func(M.copy())
-        except Exception as exc:  # the student's code: report, don't crash
-            return Feedback(False, f"your function raised {type(exc).__name__}: {exc} on {desc}")
-        if not isinstance(got, (bool, np.bool_)):
-            return Feedback(False, f"expected True or False, got {got!r} on {desc}")
-        if bool(got) != expected:
-            if expected:
-                A = M[:3, :3]
-                err = float(np.abs(A.T @ A - np.eye(3)).max())
-                hint = (f"it is rigid up to rounding (max |RᵀR - I| = {err:.1e}): compare with "
-                        "a tolerance (np.allclose), not with ==" if err > 0 else
-                        "it is rigid: RᵀR = I, det R = +1, bottom row 0 0 0 1")
-            else:
-                hint = str(_pl.rigid_motion_report(M))
-                if "transposed" in desc:
-                    hint = ("the transpose of a rigid motion puts the translation in the bottom "
-                            "row, which must be 0 0 0 1 for column vectors; " + hint)
-                if "w (EQ 11)" in desc:
-                    hint = "check the bottom-right entry too; " + hint
-            return Feedback(False, f"wrong on {desc}: you said {bool(got)}; {hint}")
-    return Feedback(True, f"Correct on all {len(RIGID_CASES)} test matrices")
-
-
-# Plain-text helpers the notebook prints
-
-
-def matrix_text(M, digits: int = 3) -> str:
-    """Rounded, aligned rows (for printed, nbval-checked output)."""
-    a = np.asarray(M, dtype=float)
-    cells = [[_fmt(v, digits) for v in row] for row in np.atleast_2d(a)]
-    w = max(len(c) for row in cells for c in row)
-    return "\n".join("[" + "  ".join(c.rjust(w) for c in row) + "]" for row in cells)
-
-
-
-
-# --------------------------------------------------------------------------- live demos
-#
-# Each builder returns a demo object: .scene, .view (LiveView), .controller,
-# .controls (name -> widget, what tests sweep), .panel (end a cell with the
-# demo to display it). Wiring follows the views package docstring: widgets ->
-# views.connect -> one callback on the main thread -> scene matrices + displays.
-
-
-def arrow_matrix(start, vector, min_length: float = 1e-6) -> np.ndarray:
-    """Place a unit arrow modelled along +z from the origin: start at ``start``, along ``vector``.
-
-    ``T(start) · R · diag(1, 1, |vector|)`` with ``R`` turning +z onto the
-    vector. A vector shorter than ``min_length`` gives a zero-length arrow
-    (the caller may hide it); the result is always finite.
-    """
-    v = np.asarray(vector, dtype=float)
-    n = float(np.linalg.norm(v))
-    if n < min_length:
-        return _t.compose(_t.translate(start), _t.scale(1.0, 1.0, 1e-6))
-    d = v / n
-    up = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    return _t.compose(_pl.frame_from_direction(d, up, start), _t.scale(1.0, 1.0, n))
-
-
-_DESC_WIDTH, _SLIDER_WIDTH, _COLUMN_WIDTH = "100px", "340px", "350px"
-
-
-def _angle(description, value, lo=-180.0, hi=180.0, step=5.0):
-    """A degrees slider (radians to the controller) in this notebook's widths."""
-    import ipywidgets as W
-
-    from .widgets import angle_slider
-
-    return angle_slider(description, value, lo, hi, step=step,
-                        style={"description_width": _DESC_WIDTH},
-                        layout=W.Layout(width=_SLIDER_WIDTH))
-
-
-def _slider(description, value, lo, hi, step):
-    import ipywidgets as W
-
-    return W.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
-                         readout_format=".2f", continuous_update=True,
-                         style={"description_width": _DESC_WIDTH},
-                         layout=W.Layout(width=_SLIDER_WIDTH))
-
-
-class _Demo:
-    """Common plumbing: the panel displays the demo; ``sweep`` support for tests."""
-
-    def _finish(self, controls: dict, callback, extra_widgets=(), side: str = "right"):
-        from . import layout
-        from .live import connect
-
-        self.controls = controls
-        self.update = connect(controls, callback, self.view)
-        self.panel = _shown_only(layout(self.view, [*controls.values(), *extra_widgets],
-                                        side=side, width=_COLUMN_WIDTH))
-
-    def _repr_mimebundle_(self, **kwargs):
-        return self.panel._repr_mimebundle_(**kwargs)
-
-
-def _mesh_points(mesh) -> np.ndarray:
-    """The points a view must keep in the image: the mesh's convex hull (and its labels)."""
-    pts = np.asarray(mesh.points, dtype=float)
-    if len(pts) > 64:
-        try:
-            from scipy.spatial import ConvexHull
-
-            pts = pts[ConvexHull(pts).vertices]
-        except Exception:  # no scipy, or a flat mesh: all the points
-            pass
-    if "label_pos" in mesh.field_data:  # room for the labels' text
-        lp = np.asarray(mesh.field_data["label_pos"], dtype=float).reshape(-1, 3)
-        pts = np.vstack([pts, lp * 1.15])
-    return pts
-
-
-def camera_axes(azimuth: float, elevation: float):
-    """``(right, up, back)`` unit vectors of the Scene camera at this orbit (degrees)."""
-    az, el = np.radians(azimuth), np.radians(elevation)
-    back = np.array([np.sin(az) * np.cos(el), np.sin(el), np.cos(az) * np.cos(el)])
-    right = np.cross(-back, [0.0, 1.0, 0.0])
-    right /= np.linalg.norm(right)
-    return right, np.cross(right, -back), back
-
-
-def sphere_points(center, radius: float, n: int = 300) -> np.ndarray:
-    """``n`` points spread evenly over a sphere (Fibonacci lattice).
-
-    For :func:`frame_poses`: an actor that can take **any** orientation about
-    a point sweeps out the ball of its farthest point's radius.
-    """
-    k = np.arange(n) + 0.5
-    y = 1 - 2 * k / n
-    r, t = np.sqrt(1 - y * y), np.pi * (1 + 5 ** 0.5) * k
-    return np.asarray(center, dtype=float) + radius * np.c_[r * np.cos(t), y, r * np.sin(t)]
-
-
-def reach(mesh) -> float:
-    """The farthest distance of ``mesh``'s points (and labels) from its object-space origin."""
-    return float(np.linalg.norm(_mesh_points(mesh), axis=1).max())
-
-
-def frame_poses(scene, poses, fill: float = 0.9, extra=None) -> dict:
-    """Set the scene's home camera so every pose in ``poses`` stays inside the image.
-
-    ``poses`` is an iterable of ``{actor name: 4x4}``; an actor missing from a
-    pose keeps its current matrix (the world triad, the planes). Keeps the
-    scene's azimuth and elevation, picks the focal point that centres the
-    poses' projected extent and the nearest distance at which the farthest
-    point still projects inside ``fill`` of the image (perspective, the
-    camera's vertical view angle and the image's aspect). Call it with the
-    poses at the ends of every slider when the view is built. ``extra``:
-    world points to keep in view as well (e.g. :func:`sphere_points`).
-    """
-    mats = {n: [] for n in scene.meshes}
-    for pose in poses:
-        for name, M in pose.items():
-            mats[name].append(np.asarray(M, dtype=float))
-    chunks = []
-    for name, mesh in scene.meshes.items():
-        local = _mesh_points(mesh)
-        for M in mats[name] or [scene.matrices.get(name, np.eye(4))]:
-            chunks.append(local @ M[:3, :3].T + M[:3, 3])
-    if extra is not None:
-        chunks.append(np.asarray(extra, dtype=float).reshape(-1, 3))
-    pts = np.vstack(chunks)
-    right, up, back = camera_axes(scene.home["azimuth"], scene.home["elevation"])
-    w, h = scene.size
-    tv = np.tan(np.radians(scene.plotter.camera.view_angle) / 2) * fill
-    th = tv * w / h
-    f = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
-    for _ in range(3):  # centre the extent as seen from the camera, then fit
-        q = pts - f
-        x, y, z = q @ right, q @ up, q @ back
-        D = float(np.max(z + np.maximum(np.abs(x) / th, np.abs(y) / tv)))
-        sx, sy = x / (D - z), y / (D - z)  # tangent of each point's angle off the axis
-        f = f + D * (0.5 * (sx.max() + sx.min()) * right + 0.5 * (sy.max() + sy.min()) * up)
-    q = pts - f
-    x, y, z = q @ right, q @ up, q @ back
-    D = float(np.max(z + np.maximum(np.abs(x) / th, np.abs(y) / tv)))
-    scene.home.update(distance=D, focal_point=f)
-    scene.reset_camera()
-    return {"distance": D, "focal_point": f}
-
-
-def projected_points(scene, name: str) -> np.ndarray:
-    """Pixel coordinates ``(n, 2)`` (x right, y down) of actor ``name``'s points in the last frame.
-
-    Through VTK's composite projection of the scene camera (world to
-    normalised device coordinates), for tests of the framing.
-    """
-    cam = scene.plotter.camera
-    w, h = scene.size
-    P = np.array([[cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1).GetElement(i, j)
-                   for j in range(4)] for i in range(4)])
-    M = scene.matrices[name]
-    pts = np.asarray(scene.meshes[name].points, dtype=float)
-    world = pts @ M[:3, :3].T + M[:3, 3]
-    ndc = np.c_[world, np.ones(len(world))] @ P.T
-    ndc = ndc[:, :3] / ndc[:, 3:4]
-    return np.c_[(ndc[:, 0] + 1) * w / 2, (1 - ndc[:, 1]) * h / 2]
-
-
-def _sweep(slider, n: int = 24) -> list:
-    """The slider's values the camera must cover: both ends and ``n`` steps (radians for angles)."""
-    vals = np.linspace(slider.min, slider.max, n + 1)
-    return list(np.radians(vals)) if hasattr(slider, "radians") else list(vals)
-
-
-class _Tag:
-    """A camera-facing text (any Unicode, e.g. "T·R") at ``where`` in an actor's object space.
-
-    ``models.with_labels`` takes ASCII only (VTK string arrays), so the text is
-    a ``vtkBillboardTextActor3D`` of its own; a transparent one-point actor
-    ``name`` marks the spot, so :func:`frame_poses` keeps it in the image.
-    ``place(M)`` moves both.
-    """
-
-    def __init__(self, scene, name: str, text: str, where, color=(0.1, 0.1, 0.1)):
-        import pyvista as pv
-        import vtk
-
-        self.scene, self.name, self.where = scene, name, np.asarray(where, dtype=float)
-        scene.add_mesh(pv.PolyData(self.where[None, :]), name=name, opacity=0.0)
-        self.actor = vtk.vtkBillboardTextActor3D()
-        self.actor.SetInput(text)
-        tp = self.actor.GetTextProperty()
-        tp.SetFontSize(max(12, int(round(scene.size[1] / 17))))
-        tp.SetColor(*color)
-        tp.BoldOn()
-        tp.SetJustificationToCentered()
-        tp.SetVerticalJustificationToCentered()
-        scene.plotter.renderer.AddActor(self.actor)
-        self.place(np.eye(4))
-
-    def place(self, M) -> None:
-        M = np.asarray(M, dtype=float)
-        self.scene.set_matrix(self.name, M)
-        self.actor.SetPosition(*(M[:3, :3] @ self.where + M[:3, 3]))
-
-
-def _unit_circle_xz(n: int = 96):
-    """A closed polyline: the unit circle in the x-z plane about the origin (scale it with a matrix)."""
-    import pyvista as pv
-
-    t = np.linspace(0, 2 * np.pi, n + 1)
-    pts = np.c_[np.cos(t), np.zeros_like(t), np.sin(t)]
-    return pv.lines_from_points(pts)
-
-
-def _base_scene(**kw):
-    from . import models
-    from .scene import Scene
-
-    scene = Scene(**kw)  # the world axes come after the models: scene.add_world_axes
-    return scene, models
-
-
 class ConventionsView(_Demo):
     """Row vs column vectors side by side (EQ 5–7): a toggle and an angle slider, no 3D."""
 
@@ -917,7 +544,7 @@ class ConventionsView(_Demo):
                 self.controller.set(angle=angle.radians, mode=mode.value)
                 self.html.value = self.controller.html()
             except Exception as exc:  # never a traceback in the notebook
-                from .live import report_error
+                from ._runtime import report_error
 
                 report_error(exc, None, "conventions")
 
@@ -1114,56 +741,6 @@ class PivotView(_Demo):
 
         self._finish({"pivot_x": px, "angle": angle}, update, [self.matrix])
         self.panel = _stack_below(self.panel, self.factors)
-
-
-def _shown_only(panel):
-    """``panel`` rebuilt so its static fallback lists only the controls on show.
-
-    (:class:`BasicTransformView` hides the sliders its transform does not use;
-    the shared fallback would list them all.) Same children, view and layout.
-    """
-    from .widgets import Panel
-
-    class ShownOnlyPanel(Panel):
-        def static_html(self, png_b64=None):
-            every = self._gt_controls
-            self._gt_controls = [w for w in every
-                                 if getattr(getattr(w, "layout", None), "display", None) != "none"]
-            try:
-                return super().static_html(png_b64)
-            finally:
-                self._gt_controls = every
-
-    out = ShownOnlyPanel(panel._gt_view, list(panel.children), layout=panel.layout)
-    out._gt_controls = panel._gt_controls
-    out._gt_side = getattr(panel, "_gt_side", "right")
-    return out
-
-
-def _stack_below(panel, *widgets):
-    """The panel with ``widgets`` underneath, still a Panel (PNG + fixed text for nbval).
-
-    Its static fallback (GitHub, nbconvert, no kernel) is the inner panel's
-    (picture beside the controls' state) with the state of ``widgets`` under
-    it, e.g. the M (a) / M (b) matrices of :class:`PlacementView`.
-    """
-    import ipywidgets as W
-
-    from .widgets import Panel, controls_html
-
-    class StackedPanel(Panel):
-        def static_html(self, png_b64=None):
-            below = controls_html(self._gt_below)
-            return ('<div class="gt-static-stack" style="display:flex;flex-direction:column;'
-                    f'align-items:flex-start">{self._gt_inner.static_html(png_b64)}'
-                    f'<div style="padding:6px 0 0 0">{below}</div></div>')
-
-    outer = StackedPanel(panel._gt_view, [panel, *widgets],
-                         layout=W.Layout(display="flex", flex_flow="column",
-                                         align_items="flex-start"))
-    outer._gt_controls = panel._gt_controls
-    outer._gt_inner, outer._gt_below = panel, list(widgets)
-    return outer
 
 
 class PlacementView(_Demo):

@@ -8,48 +8,14 @@ main thread's asyncio loop.
 
 from __future__ import annotations
 
-import asyncio
 import base64
-import logging
 import threading
 import time
 
 
 __all__ = ["LiveView", "connect", "ERRORS", "report_error", "aircraft_scene"]
 
-log = logging.getLogger("graphics_transforms.views")
-# No "last resort" printing to stderr in a notebook: the status line shows the
-# message; tests read ERRORS or attach their own handler (pytest's caplog).
-log.addHandler(logging.NullHandler())
-
-#: Every exception caught in a widget callback, newest last (tests read it).
-ERRORS: list[BaseException] = []
-_MAX_ERRORS = 200
-
-
-def report_error(exc: BaseException, status=None, where: str = "update") -> str:
-    """Log ``exc``, keep it in :data:`ERRORS`, show a one-line message in ``status``."""
-    ERRORS.append(exc)
-    del ERRORS[:-_MAX_ERRORS]
-    log.warning("%s failed: %s: %s", where, type(exc).__name__, exc)
-    msg = f"{type(exc).__name__}: {exc}"
-    if len(msg) > 160:
-        msg = msg[:157] + "..."
-    if status is not None:
-        try:
-            status.error(msg)
-        except Exception:  # pragma: no cover - never let the status line raise
-            pass
-    return msg
-
-
-def _main_loop(loop=None):
-    if loop is not None:
-        return loop
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
+from ._runtime import ERRORS, _main_loop, log, report_error  # noqa: F401  (re-exported)
 
 
 class LiveView:

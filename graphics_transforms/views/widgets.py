@@ -432,7 +432,7 @@ class Reveal(W.VBox):
     def __init__(self, description: str, action, loop=None, **kwargs):
         import threading
 
-        from .live import _main_loop
+        from ._runtime import _main_loop
 
         if not callable(action):
             raise ValueError(f"expected a callable action, got {action!r}")
@@ -459,7 +459,7 @@ class Reveal(W.VBox):
 
     def reveal(self) -> None:
         """Run the action now and show its result (a list shows item by item)."""
-        from .live import report_error
+        from ._runtime import report_error
 
         try:
             result = self._action()

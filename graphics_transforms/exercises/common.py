@@ -1,7 +1,7 @@
-"""Checkers for the notebooks' exercises: feedback that names the mistake.
+"""The shared machinery of the checkers: :class:`Feedback` and the common-mistake detectors.
 
-Numpy only (no widgets), so the checkers are testable alone and nbval can
-compare their plain-text output. A checker returns a :class:`Feedback`: true
+Numpy and the core only (no widgets), so the checkers are testable alone, a
+grade cell imports nothing heavy, and nbval can compare their plain-text output. A checker returns a :class:`Feedback`: true
 when the answer is right, with a message saying what is wrong otherwise:
 
 >>> import numpy as np
@@ -28,6 +28,7 @@ __all__ = [
     "check_bool",
     "common_matrix_mistakes",
     "check_rotation",
+    "require",
 ]
 
 TRANSPOSE_MSG = (
@@ -96,6 +97,24 @@ class Feedback:
             f'padding: 0.4em 0.8em; margin: 0.3em 0; border-radius: 3px;">'
             f'<strong style="color: {colour};">{mark}</strong> {html.escape(self.message)}</div>'
         )
+
+
+def require(feedback: Feedback) -> Feedback:
+    """Raise ``AssertionError(feedback.message)`` unless ``feedback`` is ok; else return it.
+
+    What a grade cell needs (no EQ: grading plumbing): nbgrader gives a grade
+    cell its points when it does not raise, whatever it displays, so a wrong
+    answer must raise, and the error's text is the checker's diagnosis (it is
+    what the student reads in nbgrader's feedback)::
+
+        ex.require(ex.check_ex1(M1))     # ✓ Correct, or AssertionError: <the mistake>
+    """
+    if not isinstance(feedback, Feedback):
+        raise TypeError(f"expected a Feedback from a checker, got {type(feedback).__name__}: "
+                        f"{feedback!r}")
+    if not feedback.ok:
+        raise AssertionError(feedback.message)
+    return feedback
 
 
 def _describe_shape(shape: tuple[int, ...]) -> str:
