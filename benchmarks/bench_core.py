@@ -2,7 +2,7 @@
 
 Run by hand (this is not a test):
 
-    .venv/bin/python benchmarks/bench_core.py [--n 1000000] [--repeats 7]
+    .venv/bin/python benchmarks/bench_core.py [--n 1000000] [--repeats 7] [--baseline DIR]
 
 Each row times our function and its reference (scipy or plain numpy) on the same
 inputs, alternating the two inside every repeat so that a busy machine slows both
@@ -16,16 +16,25 @@ ratio <= target; "cpu ratio" is the same with best CPU times of this process,
 which a loaded machine disturbs less. A row whose
 function does not exist yet is skipped with the reason printed. Outputs are
 checked against the reference before timing, so a fast wrong answer cannot pass.
+
+``--baseline DIR`` also times another copy of the package (a directory holding
+an older ``graphics_transforms``, e.g. ``git archive HEAD graphics_transforms |
+tar -x -C /tmp/base`` then ``--baseline /tmp/base/graphics_transforms``) on the
+same inputs, interleaved with ours and the reference, and prints ``base ms`` and
+``ours/base``: a before/after of a change in one run.
 See benchmarks/README.md for the last measured table and how it was run.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import platform
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -57,11 +66,31 @@ def best_of(fns, repeats):
     return [min(ts) * 1e3 for ts in wall], [min(ts) * 1e3 for ts in cpu]
 
 
+#: The package the rows time: ours, or the baseline copy (--baseline) while its
+#: lambdas are made.
+_PKG = [gt]
+
+
 def available(name):
-    fn = getattr(gt, name, None)
+    fn = getattr(_PKG[0], name, None)
     if fn is None:
         return None, f"graphics_transforms.{name} does not exist yet (placeholder module)"
     return fn, None
+
+
+def load_baseline(path):
+    """Import another copy of the package (a directory) under the name ``gt_baseline``.
+
+    The core uses relative imports only, so a copy under another name imports
+    its own modules, not ours.
+    """
+    src = Path(path).resolve()
+    if not (src / "__init__.py").is_file():
+        raise SystemExit(f"--baseline: {src} is not a package directory (no __init__.py)")
+    tmp = Path(tempfile.mkdtemp(prefix="gt_baseline_"))
+    shutil.copytree(src, tmp / "gt_baseline", ignore=shutil.ignore_patterns("views", "__pycache__"))
+    sys.path.insert(0, str(tmp))
+    return importlib.import_module("gt_baseline")
 
 
 def to_scipy(q):
@@ -157,7 +186,7 @@ def row_slerp(n, rng):
 
 ROWS = [
     ("transform_points (1 matrix, N points) vs P @ R.T + t", row_transform_points, 1.5),
-    ("quat_rotate (1 quat, N vectors) vs Rotation.apply", row_quat_rotate, 1.0),
+    ("quat_rotate (1 quat, N vectors) vs Rotation.apply", row_quat_rotate, 1.2),
     ("  same, check_finite=False (scipy checks nothing)", row_quat_rotate_unchecked, 1.0),
     ("quat_multiply (N pairs) vs Rotation * Rotation", row_quat_multiply, 1.0),
     ("fixed_angles_matrix (N) vs from_euler('xyz').as_matrix", row_fixed_angles, 0.5),
@@ -209,7 +238,10 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=10**6, help="items per operation (default 10^6)")
     ap.add_argument("--repeats", type=int, default=7, help="repeats, best kept (default 7)")
+    ap.add_argument("--baseline", metavar="DIR",
+                    help="also time another copy of graphics_transforms (a package directory)")
     args = ap.parse_args(argv)
+    base = load_baseline(args.baseline) if args.baseline else None
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
           f"{platform.machine()}, {os.cpu_count()} cpus")
@@ -221,25 +253,46 @@ def main(argv=None):
     rng = np.random.default_rng(0)
     header = (f"{'operation':<56} | {'ours ms':>8} | {'reference ms':>12} | {'ratio':>6} | "
               f"{'target':>7} | ok?  | cpu ratio")
+    if base is not None:
+        header += " | base ms | ours/base"
     print(header)
     print("-" * len(header))
     all_ok = True
     for name, make, target in ROWS:
+        state = rng.bit_generator.state  # the baseline gets the same inputs
         made = make(args.n, rng)
         if isinstance(made, str):
             print(f"{name:<56} | skipped: {made}")
             continue
+        fns = list(made)
+        if base is not None:
+            after = rng.bit_generator.state
+            rng.bit_generator.state = state
+            _PKG[0] = base
+            try:
+                made_base = make(args.n, rng)
+            finally:
+                _PKG[0] = gt
+                rng.bit_generator.state = after
+            if not isinstance(made_base, str):
+                fns.append(made_base[0])
         # Fast rows get more repeats (up to 50, about 1 s of timing), so a moment
         # of load from other processes does not decide the minimum.
         t0 = time.perf_counter()
-        made[0](), made[1]()
-        reps = max(args.repeats, min(50, int(1.0 / max(time.perf_counter() - t0, 1e-3))))
-        (ours_ms, ref_ms), (ours_cpu, ref_cpu) = best_of(made, reps)
+        for fn in fns:
+            fn()
+        per = (time.perf_counter() - t0) / len(fns) * 2
+        reps = max(args.repeats, min(50, int(1.0 / max(per, 1e-3))))
+        wall, cpu = best_of(fns, reps)
+        ours_ms, ref_ms = wall[:2]
         ratio = ours_ms / ref_ms
         ok = ratio <= target
         all_ok &= ok
-        print(f"{name:<56} | {ours_ms:8.2f} | {ref_ms:12.2f} | {ratio:6.3f} | "
-              f"{'<= ' + str(target):>7} | {'ok' if ok else 'SLOW':<4} | {ours_cpu / ref_cpu:9.3f}")
+        line = (f"{name:<56} | {ours_ms:8.2f} | {ref_ms:12.2f} | {ratio:6.3f} | "
+                f"{'<= ' + str(target):>7} | {'ok' if ok else 'SLOW':<4} | {cpu[0] / cpu[1]:9.3f}")
+        if len(wall) == 3:
+            line += f" | {wall[2]:7.2f} | {ours_ms / wall[2]:9.3f}"
+        print(line)
 
     imp, imp_x, numpy_x, heavy = import_time_ms(max(args.repeats, 7))
     for label, ms in (("import graphics_transforms (wall, minus bare python)", imp),

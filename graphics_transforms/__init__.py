@@ -36,14 +36,17 @@ from .axis_angle import *  # noqa: F401,F403
 from .quaternions import *  # noqa: F401,F403
 from .pipeline import *  # noqa: F401,F403
 from .placement import *  # noqa: F401,F403
+from .drift import *  # noqa: F401,F403
 
 from . import transforms as _t, camera as _c, orthonormal as _o, angles as _a
 from . import axis_angle as _aa, quaternions as _q, pipeline as _p, placement as _pl
+from . import drift as _dr
 
 __version__ = "0.1.0"
 __all__ = sorted(
     set(_t.__all__) | set(_c.__all__) | set(_o.__all__) | set(_a.__all__)
     | set(_aa.__all__) | set(_q.__all__) | set(_p.__all__) | set(_pl.__all__)
+    | set(_dr.__all__)
 )
 
 

@@ -46,7 +46,15 @@ import warnings
 
 import numpy as np
 
-from ._validate import as_angles, as_rotation_matrices, as_vectors
+from ._validate import (
+    as_angles,
+    as_flag,
+    as_rotation_matrices,
+    as_tolerance,
+    as_vectors,
+    broadcast_shapes,
+    finite_result,
+)
 from .axis_angle import matrix_from_axis_angle
 from .transforms import rotate_x, rotate_y, rotate_z
 
@@ -237,7 +245,7 @@ def _fixed_from_matrix(R: np.ndarray, atol: float):
 
 
 def _finish(angles, locked, return_lock: bool, what: str):
-    if return_lock:
+    if as_flag(return_lock, "return_lock"):
         return angles, locked
     n = int(np.count_nonzero(locked))
     if n:
@@ -297,7 +305,7 @@ def fixed_angles_from_matrix(R, *, return_lock: bool = False, atol: float = GIMB
         If ``R`` is not a stack of 3×3 rotation matrices.
     """
     R = as_rotation_matrices(R, "R")
-    angles, locked = _fixed_from_matrix(R, atol)
+    angles, locked = _fixed_from_matrix(R, as_tolerance(atol, "atol"))
     return _finish(angles, locked, return_lock, "fixed")
 
 
@@ -341,7 +349,7 @@ def euler_angles_from_matrix(R, *, return_lock: bool = False, atol: float = GIMB
         If ``R`` is not a stack of 3×3 rotation matrices.
     """
     R = as_rotation_matrices(R, "R")
-    angles, locked = _fixed_from_matrix(np.swapaxes(R, -1, -2), atol)
+    angles, locked = _fixed_from_matrix(np.swapaxes(R, -1, -2), as_tolerance(atol, "atol"))
     angles = -angles
     angles[..., 0] += 0.0  # turn -0.0 (the lock convention) into 0.0
     return _finish(angles, locked, return_lock, "Euler")
@@ -374,6 +382,7 @@ def eq18_check(alpha, beta) -> dict:
     """
     alpha = as_angles(alpha, "alpha")
     beta = as_angles(beta, "beta")
+    broadcast_shapes(("alpha", alpha.shape), ("beta", beta.shape))
     Rx = _rx(alpha)
     y1 = Rx[..., :, 1]  # y' = Rx(alpha) y
     lhs = _rodrigues(y1, beta) @ Rx
@@ -415,6 +424,7 @@ def eq19_check(alpha, beta, gamma) -> dict:
     alpha = as_angles(alpha, "alpha")
     beta = as_angles(beta, "beta")
     gamma = as_angles(gamma, "gamma")
+    broadcast_shapes(("alpha", alpha.shape), ("beta", beta.shape), ("gamma", gamma.shape))
     Rx, Ry, Rz = _rx(alpha), _ry(beta), _rz(gamma)
     Rxm, Rym = _rx(-alpha), _ry(-beta)
     # Moving axes: x, then y' = Rx y, then z'' = (R_y' Rx) z
@@ -453,7 +463,9 @@ def interpolate_fixed_angles(angles1, angles2, t) -> np.ndarray:
     angles1, angles2 : array_like, shape (..., 3)
         Fixed angles ``[x, y, z]`` in radians (broadcast together).
     t : array_like, shape (T...)
-        Interpolation parameters (0 gives ``angles1``, 1 gives ``angles2``).
+        Interpolation parameters (0 gives ``angles1``, 1 gives ``angles2``);
+        values outside [0, 1] extrapolate along the same path (no clamping); a
+        value so large that the result overflows is refused.
 
     Returns
     -------
@@ -471,7 +483,9 @@ def interpolate_fixed_angles(angles1, angles2, t) -> np.ndarray:
             f"{a1.shape} and {a2.shape}"
         ) from None
     tt = t.reshape(t.shape + (1,) * len(shape))
-    return (1.0 - tt) * a1 + tt * a2  # FIGURE 23: linear in each angle
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused just below
+        out = (1.0 - tt) * a1 + tt * a2  # FIGURE 23: linear in each angle
+    return finite_result(out, "interpolate_fixed_angles", a1, a2, t)
 
 
 def nose_direction(R) -> np.ndarray:
@@ -515,3 +529,324 @@ def gimbal_lock_distance(angles) -> np.ndarray:
     a = as_vectors(angles, "angles")
     u = np.mod(a[..., 1] - np.pi / 2, np.pi)
     return np.minimum(u, np.pi - u)
+
+
+# --------------------------------------------------------------------------
+# All 12 axis orders, fixed (extrinsic) and Euler (intrinsic); angle rates
+# (notebook 04: FIGURE 20-24, EQ 18-19 generalised)
+# --------------------------------------------------------------------------
+
+#: The 12 axis orders: six Tait–Bryan (three different axes; lock at middle ±90°)
+#: and six proper Euler (first axis = last; lock at middle 0° and 180°).
+#: Lowercase = fixed angles (extrinsic), uppercase = Euler angles (intrinsic),
+#: as in scipy's ``Rotation.from_euler``.
+AXIS_SEQUENCES = ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                  "xyx", "xzx", "yxy", "yzy", "zxz", "zyz")
+
+_AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
+_ELEMENTARY = (_rx, _ry, _rz)
+
+
+def _parse_sequence(seq):
+    """``(axes, intrinsic)`` of an axis order such as ``'xyz'`` or ``'ZXZ'``."""
+    if not isinstance(seq, str) or len(seq) != 3 or not (seq.islower() or seq.isupper()) \
+            or any(ch not in "xyz" for ch in seq.lower()) \
+            or seq[0].lower() == seq[1].lower() or seq[1].lower() == seq[2].lower():
+        raise ValueError(
+            "expected an axis order of three letters from x, y, z with no two neighbours "
+            "equal, all lowercase (fixed angles, extrinsic) or all uppercase (Euler angles, "
+            f"intrinsic), e.g. 'xyz', 'ZYX' or 'zxz'; got {seq!r}"
+        )
+    return tuple(_AXIS_INDEX[ch] for ch in seq.lower()), seq.isupper()
+
+
+def is_proper_euler(seq) -> bool:
+    """True for the six orders whose first and last axes agree (``'zxz'``, ``'XYX'``, ...).
+
+    Those lock when the middle angle is 0° or 180°; the six Tait–Bryan orders
+    (three different axes, like the book's fixed x, y, z of FIGURE 20) lock at
+    a middle angle of ±90° (FIGURE 21).
+    """
+    axes, _ = _parse_sequence(seq)
+    return axes[0] == axes[2]
+
+
+def lock_middle_angles(seq) -> tuple:
+    """The middle angles (radians) at which the order ``seq`` is in gimbal lock (FIGURE 21-22).
+
+    ``(-π/2, π/2)`` for the Tait–Bryan orders (three different axes, e.g. the
+    book's fixed angles x, y, z: FIGURE 21's ``(0, 90°, 0)``), ``(0, π)`` for
+    the proper Euler orders (first axis = last, e.g. ``'zxz'``): there the
+    first and last rotations turn about the same axis.
+    """
+    return (0.0, np.pi) if is_proper_euler(seq) else (-np.pi / 2, np.pi / 2)
+
+
+def reversed_sequence(seq) -> str:
+    """The order that gives the same matrix with the angles reversed (EQ 19, generalised).
+
+    Euler angles in one order equal fixed angles in the reverse order:
+    ``'XYZ'`` (Euler x, y′, z″) ↔ ``'zyx'`` (fixed z, then y, then x), so
+    ``matrix_from_angles(a, seq) == matrix_from_angles(a[..., ::-1],
+    reversed_sequence(seq))``.
+    """
+    _parse_sequence(seq)
+    flipped = seq[::-1]
+    return flipped.lower() if seq.isupper() else flipped.upper()
+
+
+def matrix_from_angles(angles, seq="xyz") -> np.ndarray:
+    """Rotation matrix of three angles about the axes of ``seq`` (FIGURE 20, FIGURE 24).
+
+    ``seq`` lowercase, e.g. ``'xyz'``: **fixed angles** (extrinsic), rotate
+    about the fixed world axes in that order, so the first rotation is the
+    rightmost factor (column vectors, EQ 6)::
+
+        'ijk', (a, b, c):   R = R_k(c) · R_j(b) · R_i(a)        'xyz': FIGURE 20
+
+    ``seq`` uppercase, e.g. ``'XYZ'``: **Euler angles** (intrinsic), rotate
+    about the object's own, moving axes i, then j′, then k″; by EQ 18-19 this
+    is the product in the written order::
+
+        'IJK', (a, b, c):   R = R_i(a) · R_j(b) · R_k(c)        'XYZ': FIGURE 24
+
+    Equal to scipy's ``Rotation.from_euler(seq, angles).as_matrix()`` for all
+    24 conventions; ``'xyz'`` is :func:`fixed_angles_matrix`, ``'XYZ'``
+    :func:`euler_angles_matrix`.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``[a, b, c]`` in radians, in the order of ``seq``.
+    seq : str
+        One of :data:`AXIS_SEQUENCES`, lowercase or uppercase.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        For an unknown order or angles not of shape (..., 3).
+    """
+    axes, intrinsic = _parse_sequence(seq)
+    a = as_vectors(angles, "angles")
+    Ra, Rb, Rc = (_ELEMENTARY[ax](a[..., n]) for n, ax in enumerate(axes))
+    if intrinsic:
+        return Ra @ Rb @ Rc  # EQ 19: moving axes = the product in the written order
+    return Rc @ Rb @ Ra  # FIGURE 20: fixed axes, the first rotation rightmost (EQ 6)
+
+
+def _permutation_to_xyz(axes):
+    """Rotation P (det +1) sending axis i to +x and j to +y; ``s`` = sign P gives axis 3.
+
+    For a Tait–Bryan order the third axis k goes to ``s·z``; for a proper Euler
+    order the third row is the unused axis (times ``s``) and only x, y appear.
+    """
+    i, j = axes[0], axes[1]
+    r = axes[2] if axes[2] != i else 3 - i - j
+    P = np.zeros((3, 3))
+    P[0, i], P[1, j], P[2, r] = 1.0, 1.0, 1.0
+    s = float(np.sign(np.linalg.det(P)))
+    P[2, r] = s
+    return P, s
+
+
+def _tait_bryan_xyz(M, atol, zero_last):
+    """(a, b, c, locked) with M = Rz(c) Ry(b) Rx(a); one angle set to 0 at lock."""
+    M00, M01, M02 = M[..., 0, 0], M[..., 0, 1], M[..., 0, 2]
+    M10, M11, M12 = M[..., 1, 0], M[..., 1, 1], M[..., 1, 2]
+    M20, M21, M22 = M[..., 2, 0], M[..., 2, 1], M[..., 2, 2]
+    cb = np.maximum(np.hypot(M00, M10), np.hypot(M21, M22))
+    locked = cb < atol
+    b = np.arctan2(-M20, cb)
+    if not zero_last:
+        a = np.where(locked, 0.0, np.arctan2(M21, M22))
+        ca, sa = np.cos(a), np.sin(a)  # undo Rx(a): M Rx(-a) = Rz(c) Ry(b)
+        c = np.arctan2(M02 * sa - M01 * ca, M11 * ca - M12 * sa)
+    else:
+        c = np.where(locked, 0.0, np.arctan2(M10, M00))
+        cc, sc = np.cos(c), np.sin(c)  # undo Rz(c): Rz(-c) M = Ry(b) Rx(a)
+        a = np.arctan2(sc * M02 - cc * M12, cc * M11 - sc * M01)
+    return a, b, c, locked
+
+
+def _proper_euler_xyx(M, atol, zero_last):
+    """(a, b, c, locked) with M = Rx(c) Ry(b) Rx(a), b in [0, π]; one angle 0 at lock."""
+    M00, M01, M02 = M[..., 0, 0], M[..., 0, 1], M[..., 0, 2]
+    M10, M20 = M[..., 1, 0], M[..., 2, 0]
+    sb = np.maximum(np.hypot(M01, M02), np.hypot(M10, M20))
+    locked = sb < atol
+    b = np.arctan2(sb, M00)
+    if not zero_last:
+        a = np.where(locked, 0.0, np.arctan2(M01, M02))
+        ca, sa = np.cos(a), np.sin(a)  # undo Rx(a): M Rx(-a) = Rx(c) Ry(b)
+        N11 = M[..., 1, 1] * ca - M[..., 1, 2] * sa
+        N21 = M[..., 2, 1] * ca - M[..., 2, 2] * sa
+        c = np.arctan2(N21, N11)
+    else:
+        c = np.where(locked, 0.0, np.arctan2(M10, -M20))
+        cc, sc = np.cos(c), np.sin(c)  # undo Rx(c): Rx(-c) M = Ry(b) Rx(a)
+        N11 = cc * M[..., 1, 1] + sc * M[..., 2, 1]
+        N12 = cc * M[..., 1, 2] + sc * M[..., 2, 2]
+        a = np.arctan2(-N12, N11)
+    return a, b, c, locked
+
+
+def _extrinsic_from_matrix(R, axes, atol, zero_last):
+    P, s = _permutation_to_xyz(axes)
+    # M = P R Pᵀ; P is a signed permutation, so index instead of two stacked products
+    perm = np.argmax(np.abs(P), axis=1)
+    signs = P[np.arange(3), perm]
+    M = R[..., perm[:, None], perm[None, :]]
+    if s < 0:
+        M = M * np.outer(signs, signs)
+    if axes[0] == axes[2]:
+        a, b, c, locked = _proper_euler_xyx(M, atol, zero_last)
+    else:
+        a, b, c, locked = _tait_bryan_xyz(M, atol, zero_last)
+        c = s * c
+    return np.stack([a, b, c], axis=-1) + 0.0, locked
+
+
+def angles_from_matrix(R, seq="xyz", *, return_lock: bool = False,
+                       atol: float = GIMBAL_LOCK_ATOL):
+    """The angles of ``R`` in any of the 24 conventions, the inverse of :func:`matrix_from_angles`.
+
+    Ranges as in scipy: the middle angle in [−π/2, π/2] for Tait–Bryan orders
+    (FIGURE 20-22) and in [0, π] for proper Euler orders; the first and last in
+    [−π, π]. Euler (uppercase) orders are computed as the fixed angles of the
+    reverse order, reversed (EQ 19: Euler angles in one order are fixed angles
+    in the reverse order).
+
+    **Gimbal lock** (FIGURE 21-22): when the middle angle is at a lock
+    (``|cos| < atol`` for Tait–Bryan, ``|sin| < atol`` for proper Euler), the
+    first and last rotations turn about the same axis and only their sum or
+    difference is fixed by ``R``. The *first* angle is then set to 0 by
+    convention and the whole twist is put in the last (as
+    :func:`fixed_angles_from_matrix` does), so the angles still reproduce
+    ``R``, and the lock is flagged.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    seq : str
+        One of :data:`AXIS_SEQUENCES`, lowercase (fixed) or uppercase (Euler).
+    return_lock : bool
+        If True, return ``(angles, locked)`` and do not warn.
+    atol : float
+        Lock tolerance (default ``GIMBAL_LOCK_ATOL``).
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3)
+    locked : ndarray of bool, shape (...)
+        Only with ``return_lock=True``.
+
+    Warns
+    -----
+    GimbalLockWarning
+        If any matrix is locked and ``return_lock`` is False.
+    """
+    axes, intrinsic = _parse_sequence(seq)
+    R = as_rotation_matrices(R, "R")
+    atol = as_tolerance(atol, "atol")
+    if intrinsic:  # 'IJK' (a, b, c) = 'kji' (c, b, a): zero the extrinsic's last = our first
+        angles, locked = _extrinsic_from_matrix(R, axes[::-1], atol, zero_last=True)
+        angles = angles[..., ::-1].copy()
+    else:
+        angles, locked = _extrinsic_from_matrix(R, axes, atol, zero_last=False)
+    return _finish(angles, locked, return_lock, "Euler" if intrinsic else "fixed")
+
+
+def angle_rate_jacobian(angles, seq="xyz", *, frame: str = "world") -> np.ndarray:
+    """The matrix ``J`` with ``ω = J · (ȧ, ḃ, ċ)``: angle rates to angular velocity (FIGURE 22).
+
+    Column n is the angular velocity (rad/s) that a unit rate of angle n alone
+    produces, i.e. the axis that angle turns about *at this pose*, in world
+    coordinates (``frame="world"``) or the object's (``frame="body"``,
+    ``Rᵀ J``). For fixed angles ``'ijk'`` (R = R_k(c) R_j(b) R_i(a))::
+
+        J = [ R_k(c) R_j(b) e_i ,  R_k(c) e_j ,  e_k ]
+
+    and for Euler angles ``'IJK'`` (R = R_i(a) R_j(b) R_k(c))::
+
+        J = [ e_i ,  R_i(a) e_j ,  R_i(a) R_j(b) e_k ]
+
+    The columns are unit vectors and the middle one is perpendicular to the
+    other two; at gimbal lock the first and last are parallel (FIGURE 22: a
+    small change of x and of z turn the object about the same axis), ``J`` is
+    singular and one direction of ω cannot be produced by any angle rates.
+    For the book's fixed angles, ``det J = cos y``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        Radians, in the order of ``seq``.
+    seq : str
+        One of :data:`AXIS_SEQUENCES`, lowercase or uppercase.
+    frame : {"world", "body"}
+
+    Returns
+    -------
+    J : ndarray, shape (..., 3, 3)
+    """
+    axes, intrinsic = _parse_sequence(seq)
+    if frame not in ("world", "body"):
+        raise ValueError(f"expected frame 'world' or 'body', got {frame!r}")
+    a = as_vectors(angles, "angles")
+    e = np.eye(3)
+    Ra, Rb, Rc = (_ELEMENTARY[ax](a[..., n]) for n, ax in enumerate(axes))
+    ei, ej, ek = (np.broadcast_to(e[ax], a.shape) for ax in axes)
+    if intrinsic:
+        cols = (ei, (Ra @ ej[..., None])[..., 0], (Ra @ Rb @ ek[..., None])[..., 0])
+        R = Ra @ Rb @ Rc
+    else:
+        cols = ((Rc @ Rb @ ei[..., None])[..., 0], (Rc @ ej[..., None])[..., 0], ek)
+        R = Rc @ Rb @ Ra
+    J = np.stack(cols, axis=-1)
+    if frame == "body":
+        J = np.swapaxes(R, -1, -2) @ J
+    return J
+
+
+def gimbal_lock_gauge(angles, seq="xyz") -> np.ndarray:
+    """How far from gimbal lock: the smallest singular value of :func:`angle_rate_jacobian`.
+
+    1 when the three angle axes are mutually perpendicular, 0 at lock (FIGURE
+    21-22), where a direction of angular velocity is out of reach. The
+    columns of ``J`` are unit and the middle one is perpendicular to the other
+    two, so with ``g`` = the cosine between the first and last axes the
+    singular values are ``√(1 − |g|), 1, √(1 + |g|)``: for the book's fixed
+    angles ``g = −sin y`` and the gauge is ``√(1 − |sin y|)`` (while
+    ``det J = cos y``).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        Radians, in the order of ``seq``.
+    seq : str
+        One of :data:`AXIS_SEQUENCES`.
+
+    Returns
+    -------
+    gauge : ndarray, shape (...)
+        In [0, 1].
+    """
+    J = angle_rate_jacobian(angles, seq)
+    g = np.sum(J[..., :, 0] * J[..., :, 2], axis=-1)
+    return np.sqrt(np.clip(1.0 - np.abs(g), 0.0, 1.0))
+
+
+__all__ += [
+    "AXIS_SEQUENCES",
+    "is_proper_euler",
+    "lock_middle_angles",
+    "reversed_sequence",
+    "matrix_from_angles",
+    "angles_from_matrix",
+    "angle_rate_jacobian",
+    "gimbal_lock_gauge",
+]

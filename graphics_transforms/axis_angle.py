@@ -28,7 +28,10 @@ from ._validate import (
     as_angles,
     as_rotation_matrices,
     as_vectors,
+    finite_result,
+    normalize_rows,
     unit_vectors,
+    vector_norm,
 )
 
 __all__ = [
@@ -37,6 +40,7 @@ __all__ = [
     "matrix_from_rotation_vector",
     "rotation_vector_from_matrix",
     "interpolate_axis_angle",
+    "axis_angle_between",
 ]
 
 #: Below this ``sin θ`` (with ``cos θ > 0``) the rotation counts as the identity
@@ -174,10 +178,22 @@ def matrix_from_rotation_vector(rotvec) -> np.ndarray:
     R : ndarray, shape (..., 3, 3)
     """
     r = as_vectors(rotvec, "rotvec")
-    theta = np.linalg.norm(r, axis=-1)
-    a = np.sinc(theta / np.pi)                 # sin θ / θ
-    b = 0.5 * np.sinc(theta / (2 * np.pi)) ** 2  # (1 - cos θ) / θ²
-    return _cross_matrix_terms(r, a, b, np.cos(theta))
+    theta = vector_norm(r)  # scaled: no overflow for |r| up to 1.8e308
+    if not np.all(np.isfinite(theta)):
+        raise ValueError(
+            "expected a rotation vector whose length (the angle, radians) is a float, "
+            "got one longer than 1.8e308"
+        )
+    big = theta > 1e100  # θ² would overflow below: use the unit axis instead
+    small = np.where(big, 0.0, theta)
+    a = np.sinc(small / np.pi)                 # sin θ / θ
+    b = 0.5 * np.sinc(small / (2 * np.pi)) ** 2  # (1 - cos θ) / θ²
+    R = _cross_matrix_terms(np.where(big[..., None], 0.0, r), a, b, np.cos(small))
+    if np.any(big):  # Rodrigues with the unit axis k = r / θ (same rotation)
+        c = np.cos(theta)
+        Rk = _cross_matrix_terms(normalize_rows(r, theta), np.sin(theta), 1.0 - c, c)
+        R = np.where(big[..., None, None], Rk, R)
+    return R
 
 
 def rotation_vector_from_matrix(R) -> np.ndarray:
@@ -239,7 +255,9 @@ def interpolate_axis_angle(axis1, angle1, axis2, angle2, k):
         Radians.
     k : array_like, shape (K...)
         Interpolation parameters; 0 gives ``(axis1, angle1)``, 1 gives
-        ``(axis2, angle2)`` (the axis normalised).
+        ``(axis2, angle2)`` (the axis normalised); values outside [0, 1] extrapolate
+        along the same path (no clamping: the axis swings on, the angle grows
+        linearly); a value so large that the result overflows is refused.
 
     Returns
     -------
@@ -279,11 +297,52 @@ def interpolate_axis_angle(axis1, angle1, axis2, angle2, k):
     phi = np.where(degenerate & (phi < np.pi / 2), 0.0, phi)  # parallel: A_k = A1
 
     kk = k.reshape(k.shape + (1,) * len(stack))
-    ang = kk * phi
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused below
+        ang = kk * phi
+        angle_k = (1.0 - kk) * t1 + kk * t2                # FIGURE 26: theta_k
+    finite_result(ang, "interpolate_axis_angle (k·φ)", k)
+    finite_result(angle_k, "interpolate_axis_angle (θ_k)", k, t1, t2)
     # R_B(k phi) A1 with B ⟂ A1 (Rodrigues on a vector): A1 cos + (B x A1) sin
     bxa = np.cross(b, a1)
     axis_k = np.cos(ang)[..., None] * a1 + np.sin(ang)[..., None] * bxa  # A_k
     axis_k = axis_k / np.linalg.norm(axis_k, axis=-1, keepdims=True)
-    angle_k = (1.0 - kk) * t1 + kk * t2                    # FIGURE 26: theta_k
     angle_k = np.broadcast_to(angle_k, k.shape + stack).copy()
     return axis_k, angle_k
+
+
+def axis_angle_between(R1, R2):
+    """The single rotation that takes orientation ``R1`` to ``R2`` (Euler's theorem, FIGURE 25).
+
+    ``R2 = matrix_from_axis_angle(axis, angle) @ R1``: the turn about a *world*
+    axis, applied after ``R1``; it is the axis-angle of ``R2 · R1ᵀ``
+    (:func:`axis_angle_from_matrix`'s conventions: ``angle`` in [0, π], the axis
+    ``(1, 0, 0)`` when the poses coincide). The same turn seen in the object's
+    own frame is about ``R1ᵀ · axis``.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+        Rotation matrices (stacks broadcast).
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit world axis.
+    angle : ndarray, shape (...)
+        Radians in [0, π].
+
+    Raises
+    ------
+    ValueError
+        If either is not a stack of 3×3 rotation matrices.
+    """
+    A = as_rotation_matrices(R1, "R1")
+    B = as_rotation_matrices(R2, "R2")
+    try:
+        np.broadcast_shapes(A.shape, B.shape)
+    except ValueError:
+        raise ValueError(
+            f"expected R1 and R2 whose stacks broadcast, got {A.shape} and {B.shape}"
+        ) from None
+    rel = B @ np.swapaxes(A, -1, -2)  # FIGURE 25: R2 = R_rel · R1
+    return axis_angle_from_matrix(rel)

@@ -15,7 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import ZERO_NORM, as_vectors, unit_vectors
+from ._validate import (
+    ZERO_NORM,
+    all_finite,
+    as_vectors,
+    finite_result,
+    normalize_rows,
+    unit_vectors,
+    vector_norm,
+)
 
 __all__ = ["camera_frame", "camera_frame_book"]
 
@@ -23,17 +31,25 @@ __all__ = ["camera_frame", "camera_frame_book"]
 PARALLEL_TOL = 1e-9
 
 
-def _view_direction(eye, coi) -> tuple[np.ndarray, np.ndarray]:
+def _view_direction(eye, coi, exact: str = "") -> tuple[np.ndarray, np.ndarray]:
+    """``(COI − EYE, its length)``; with coordinates near ±1.8e308 the difference
+    overflows, and it is then halved (same direction) unless ``exact`` names the
+    caller that needs the difference itself (it is refused then)."""
     eye = as_vectors(eye, "eye")
     coi = as_vectors(coi, "coi")
     try:
-        d = coi - eye  # EQ 1: w = COI - EYE
+        with np.errstate(over="ignore", invalid="ignore"):
+            d = coi - eye  # EQ 1: w = COI - EYE
     except ValueError:
         raise ValueError(
             f"expected eye and coi of shape (..., 3) whose stacks broadcast, "
             f"got eye {eye.shape} and coi {coi.shape}"
         ) from None
-    n = np.linalg.norm(d, axis=-1, keepdims=True)
+    if not all_finite(d):
+        if exact:
+            finite_result(d, exact, eye, coi)
+        d = coi / 2.0 - eye / 2.0  # the same direction, and it cannot overflow
+    n = vector_norm(d, keepdims=True)
     if np.any(n < ZERO_NORM):
         raise ValueError(
             "expected the eye and the centre of interest (coi) to be different points, "
@@ -71,10 +87,10 @@ def camera_frame(eye, coi, up=(0.0, 1.0, 0.0)) -> tuple[np.ndarray, np.ndarray, 
     ------
     ValueError
         If ``eye == coi``, if ``up`` is zero, or if the view direction is
-        parallel to ``up`` (the camera's gimbal lock: ``w × up = 0``).
+        parallel to ``up`` (``w × up = 0``: the frame is undefined).
     """
     d, n = _view_direction(eye, coi)
-    w = d / n
+    w = normalize_rows(d, n[..., 0])
     up = unit_vectors(up, "up")
     try:
         u = np.cross(w, up)  # EQ 1: u = w x (0, 1, 0)
@@ -87,7 +103,7 @@ def camera_frame(eye, coi, up=(0.0, 1.0, 0.0)) -> tuple[np.ndarray, np.ndarray, 
     if np.any(un < PARALLEL_TOL):
         raise ValueError(
             "expected a view direction not parallel to up, got COI - EYE parallel to up: "
-            "this is the camera's gimbal lock (w x up = 0, so 'right' is undefined); "
+            "the camera frame is undefined (w x up = 0, so 'right' is undefined); "
             "pass a different up vector, e.g. up=(0, 0, 1) when looking straight "
             "up or down the y axis"
         )
@@ -119,7 +135,9 @@ def camera_frame_book(eye, coi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ValueError
         If ``eye == coi`` (no view direction at all).
     """
-    w, _ = _view_direction(eye, coi)  # EQ 1: w = COI - EYE
+    w, _ = _view_direction(eye, coi, exact="camera_frame_book")  # EQ 1: w = COI - EYE
     u = np.cross(w, [0.0, 1.0, 0.0])  # EQ 1: u = w x (0, 1, 0)
-    v = np.cross(w, u)  # EQ 1 as printed: v = w x u (points DOWN)
+    with np.errstate(over="ignore", invalid="ignore"):  # |v| = |w|²: refused if it overflows
+        v = np.cross(w, u)  # EQ 1 as printed: v = w x u (points DOWN)
+    finite_result(v, "camera_frame_book (v = w x u is |COI - EYE|² long)", w)
     return u + 0.0, v + 0.0, w + 0.0

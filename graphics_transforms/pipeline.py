@@ -34,7 +34,32 @@ import numpy as np
 
 from . import camera as _camera
 from . import transforms as _tf
-from ._validate import ZERO_NORM, as_float_array, as_matrices, as_vectors, unit_vectors
+from ._validate import (
+    ZERO_NORM,
+    as_flag,
+    as_float_array,
+    as_int,
+    as_matrices,
+    as_scalar,
+    as_vectors,
+    broadcast_shapes,
+    finite_result,
+    inverse,
+    normalize_rows,
+    quiet_overflow as _quiet,
+    real_array,
+    unit_vectors,
+    vector_norm,
+)
+
+
+def _stacks(**named):
+    """Broadcast the stacks of named arrays (a (..., 3) vector's stack is shape[:-1])."""
+    pairs, tails = [], {}
+    for name, (a, tail) in named.items():
+        pairs.append((name, a.shape[: a.ndim - tail]))
+        tails[name] = a.shape[a.ndim - tail:]
+    return broadcast_shapes(*pairs, tails=tails)
 
 __all__ = [
     "view_matrix",
@@ -117,16 +142,20 @@ def view_matrix(eye, coi, up=(0.0, 1.0, 0.0)) -> np.ndarray:
     eye = as_vectors(eye, "eye")
     coi = as_vectors(coi, "coi")
     up = as_vectors(up, "up")
+    _stacks(eye=(eye, 1), coi=(coi, 1), up=(up, 1))
     eye, coi, up = np.broadcast_arrays(eye, coi, up)
     u, v, w = _camera.camera_frame(eye, coi, up)  # EQ 1 (corrected: v = u × w)
     R = np.stack([u, v, -w], axis=-2)  # rows: eye-space axes in world coordinates
     V = np.zeros(eye.shape[:-1] + (4, 4))
     V[..., :3, :3] = R
-    V[..., :3, 3] = -np.einsum("...ij,...j->...i", R, eye)  # move the eye to the origin
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused just below
+        V[..., :3, 3] = -np.einsum("...ij,...j->...i", R, eye)  # move the eye to the origin
     V[..., 3, 3] = 1.0
+    finite_result(V, "view_matrix (-R·EYE)", eye)
     return V + 0.0  # + 0.0 turns -0.0 into 0.0 for clean printing
 
 
+@_quiet
 def perspective_matrix(fov_y, aspect, near, far) -> np.ndarray:
     """Eye → clip space: OpenGL's perspective projection (``gluPerspective``), FIGURE 8.
 
@@ -165,6 +194,7 @@ def perspective_matrix(fov_y, aspect, near, far) -> np.ndarray:
     aspect = _positive(aspect, "aspect")
     near = _positive(near, "near")
     far = as_float_array(far, "far")
+    _stacks(fov_y=(fov_y, 0), aspect=(aspect, 0), near=(near, 0), far=(far, 0))
     if np.any(near >= far):
         n, f = np.broadcast_arrays(near, far)
         i = np.argmax((n >= f).ravel())
@@ -176,10 +206,14 @@ def perspective_matrix(fov_y, aspect, near, far) -> np.ndarray:
     P = np.zeros(fov_y.shape + (4, 4))
     P[..., 0, 0] = f / aspect
     P[..., 1, 1] = f
-    P[..., 2, 2] = (far + near) / (near - far)
-    P[..., 2, 3] = 2.0 * far * near / (near - far)
+    # (far+near)/(near-far) and 2·far·near/(near-far), written so that a far
+    # plane near 1.8e308 does not overflow (far - near > 0 is finite).
+    depth = far - near
+    P[..., 2, 2] = -(far / depth + near / depth)
+    P[..., 2, 3] = -2.0 * near * (far / depth)
     P[..., 3, 2] = -1.0  # w_clip = -z_eye: what the perspective divide divides by
-    return P
+    return finite_result(P, "perspective_matrix (f = 1/tan(fov_y/2), f/aspect, 2·far·near/(far-near))",
+                         fov_y, aspect, near, far)
 
 
 def viewport_matrix(width, height) -> np.ndarray:
@@ -205,6 +239,7 @@ def viewport_matrix(width, height) -> np.ndarray:
     """
     width = _positive(width, "width")
     height = _positive(height, "height")
+    _stacks(width=(width, 0), height=(height, 0))
     width, height = np.broadcast_arrays(width, height)
     W = np.zeros(width.shape + (4, 4))
     W[..., 0, 0] = W[..., 0, 3] = width / 2.0
@@ -276,14 +311,18 @@ def project_points(points_world, view, proj, viewport) -> Projection:
     V = _affine(view, "view")
     Pr = as_matrices(proj, "proj", 4)
     W = as_matrices(viewport, "viewport", 4)
+    _stacks(points_world=(P, 1), view=(V, 2), proj=(Pr, 2), viewport=(W, 2))
     eye = _tf.transform_points(V, P)  # world -> eye (affine, w stays 1)
-    clip = _hom(Pr, _with_w(eye, 1.0))
-    w = clip[..., 3]
-    in_front = w > ZERO_NORM
-    w_safe = np.where(in_front, w, 1.0)
-    ndc = clip[..., :3] / w_safe[..., None]  # the perspective divide
-    ndc = np.where(in_front[..., None], ndc, np.nan)
-    win = _hom(W, _with_w(np.nan_to_num(ndc), 1.0))
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused below
+        clip = finite_result(_hom(Pr, _with_w(eye, 1.0)), "project_points (clip = proj·eye)", P)
+        w = clip[..., 3]
+        in_front = w > ZERO_NORM
+        w_safe = np.where(in_front, w, 1.0)
+        ndc = clip[..., :3] / w_safe[..., None]  # the perspective divide
+        finite_result(ndc, "project_points (the perspective divide)", P)
+        ndc = np.where(in_front[..., None], ndc, np.nan)
+        win = finite_result(_hom(W, _with_w(np.nan_to_num(ndc), 1.0)),
+                            "project_points (viewport·ndc)", P)
     pixels = np.where(in_front[..., None], win[..., :2], np.nan)
     depth = np.where(in_front, win[..., 2], np.nan)
     in_frustum = in_front & np.all(np.abs(np.nan_to_num(ndc, nan=2.0)) <= 1.0 + 1e-12, axis=-1)
@@ -308,14 +347,18 @@ def frustum_corners(proj, view=None) -> np.ndarray:
         top-right, top-left (as seen by the camera).
     """
     Pr = as_matrices(proj, "proj", 4)
-    sq = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], float)
-    ndc = np.array([[x, y, z, 1.0] for z in (-1.0, 1.0) for x, y in sq])  # (8, 4)
-    inv = np.linalg.inv(Pr)[..., None, :, :]
-    h = _hom(inv, ndc)
-    corners = h[..., :3] / h[..., 3:4]
     if view is not None:
         V = _affine(view, "view")
-        corners = _tf.transform_points(np.linalg.inv(V)[..., None, :, :], corners)
+        _stacks(proj=(Pr, 2), view=(V, 2))
+    sq = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], float)
+    ndc = np.array([[x, y, z, 1.0] for z in (-1.0, 1.0) for x, y in sq])  # (8, 4)
+    inv = inverse(Pr, "proj")[..., None, :, :]
+    h = _hom(inv, ndc)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        corners = h[..., :3] / h[..., 3:4]
+    finite_result(corners, "frustum_corners (a corner at w = 0: proj is not a frustum)", Pr)
+    if view is not None:
+        corners = _tf.transform_points(inverse(V, "view")[..., None, :, :], corners)
     return corners
 
 
@@ -351,17 +394,21 @@ def ray_from_pixel(px, py, proj, viewport) -> tuple[np.ndarray, np.ndarray]:
     py = as_float_array(py, "py")
     Pr = as_matrices(proj, "proj", 4)
     W = as_matrices(viewport, "viewport", 4)
+    _stacks(px=(px, 0), py=(py, 0), proj=(Pr, 2), viewport=(W, 2))
     px, py = np.broadcast_arrays(px, py)
     win = np.stack([px, py, np.zeros_like(px), np.ones_like(px)], axis=-1)
-    ndc = _hom(np.linalg.inv(W), win)
-    inv_p = np.linalg.inv(Pr)
+    inv_w, inv_p = inverse(W, "viewport"), inverse(Pr, "proj")
     ends = []
-    for z in (-1.0, 1.0):  # near and far plane
-        h = _hom(inv_p, np.concatenate([ndc[..., :2], np.full(ndc.shape[:-1] + (1,), z),
-                                        np.ones(ndc.shape[:-1] + (1,))], axis=-1))
-        ends.append(h[..., :3] / h[..., 3:4])
-    near_pt, far_pt = np.broadcast_arrays(*ends)
-    direction = unit_vectors(far_pt - near_pt, "ray direction")
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # refused below
+        ndc = _hom(inv_w, win)
+        for z in (-1.0, 1.0):  # near and far plane
+            h = _hom(inv_p, np.concatenate([ndc[..., :2], np.full(ndc.shape[:-1] + (1,), z),
+                                            np.ones(ndc.shape[:-1] + (1,))], axis=-1))
+            ends.append(h[..., :3] / h[..., 3:4])
+        near_pt, far_pt = np.broadcast_arrays(*ends)
+        span = far_pt - near_pt
+    finite_result(span, "ray_from_pixel (a near or far point at w = 0, or beyond floats)", px, py)
+    direction = unit_vectors(span, "ray direction")
     perspective = np.abs(Pr[..., 3, 3]) < ZERO_NORM  # last row (0, 0, -1, 0)
     origin = np.where(perspective[..., None], 0.0, near_pt)
     return origin, direction
@@ -393,6 +440,8 @@ def ray_to_space(M, origin, direction, normalize: bool = True) -> tuple[np.ndarr
     M = _affine(M, "M")
     o = as_vectors(origin, "origin")
     d = as_vectors(direction, "direction")
+    normalize = as_flag(normalize, "normalize")
+    _stacks(M=(M, 2), origin=(o, 1), direction=(d, 1))
     o2 = _tf.transform_points(M, o)  # a point: w = 1, translation applies
     d2 = _tf.transform_vectors(M, d)  # a direction: w = 0, no translation
     if normalize:
@@ -449,11 +498,16 @@ class RayHit:
         return s + ")"
 
 
-def _ray_inputs(origin, direction):
+def _ray_inputs(origin, direction, **more):
     o = as_vectors(origin, "origin")
     d = as_vectors(direction, "direction")
     unit_vectors(d, "ray direction")  # refuses a zero direction
+    _stacks(origin=(o, 1), direction=(d, 1), **more)
     return np.broadcast_arrays(o, d)
+
+
+#: Ray-sphere works with distances squared: positions beyond this are refused.
+SPHERE_LIMIT = 1e150
 
 
 def ray_sphere_intersect(origin, direction, center, radius, t_min: float = 0.0) -> RayHit:
@@ -476,27 +530,44 @@ def ray_sphere_intersect(origin, direction, center, radius, t_min: float = 0.0) 
     RayHit
         ``triangle`` and ``barycentric`` are None.
     """
-    o, d = _ray_inputs(origin, direction)
     c = as_vectors(center, "center")
     r = _positive(radius, "radius")
-    t_min = float(as_float_array(t_min, "t_min"))
+    o, d = _ray_inputs(origin, direction, center=(c, 1), radius=(r, 0))
+    t_min = as_scalar(t_min, "t_min")
+    for name, a in (("origin", o), ("center", c), ("radius", r)):
+        if a.size and np.abs(a).max() > SPHERE_LIMIT:
+            raise ValueError(
+                f"expected {name} within ±{SPHERE_LIMIT:g} (the ray-sphere test squares "
+                f"distances, which would overflow), got {float(np.abs(a).max()):.3g}: "
+                f"rescale the scene"
+            )
+    # With the unit direction the quadratic is t'² + 2 b t' + |oc|² - r² = 0 in
+    # distances t' = t |d| (no |d|² to overflow); t is given back in d's units.
+    dn = vector_norm(d)
+    dh = normalize_rows(d, dn)
     oc = o - c
-    a = np.sum(d * d, axis=-1)
-    b = 2.0 * np.sum(oc * d, axis=-1)
+    b = np.sum(oc * dh, axis=-1)
     cc = np.sum(oc * oc, axis=-1) - r**2
-    disc = b * b - 4.0 * a * cc
+    disc = b * b - cc
     sq = np.sqrt(np.maximum(disc, 0.0))
-    t1 = (-b - sq) / (2.0 * a)
-    t2 = (-b + sq) / (2.0 * a)
+    with np.errstate(over="ignore"):  # t' / |d| beyond floats: no hit there
+        t1 = (-b - sq) / dn
+        t2 = (-b + sq) / dn
     t = np.where(t1 >= t_min, t1, np.where(t2 >= t_min, t2, np.inf))
     hit = (disc >= 0) & np.isfinite(t)
     t = np.where(hit, t, np.inf)
-    point = np.where(hit[..., None], o + np.where(hit, t, 0.0)[..., None] * d, np.nan)
+    tp = np.where(hit, t * dn, 0.0)  # the distance along dh
+    point = np.where(hit[..., None], o + tp[..., None] * dh, np.nan)
     return RayHit(hit, t, point)
 
 
 def _as_faces(faces, n_vertices: int) -> np.ndarray:
-    f = np.asarray(faces)
+    if not (isinstance(faces, np.ndarray) and faces.dtype.kind in "iu"):
+        f, what = real_array(faces)
+        if f is None:
+            raise ValueError(f"expected faces to be an (F, 3) array of vertex indices, got {what}")
+    else:
+        f = faces
     if f.ndim == 1 and f.size % 4 == 0 and f.size and np.all(f[::4] == 3):
         raise ValueError(
             f"expected faces of shape (F, 3), got {f.shape}: this looks like pyvista's flat "
@@ -506,7 +577,7 @@ def _as_faces(faces, n_vertices: int) -> np.ndarray:
         raise ValueError(f"expected faces of shape (F, 3) (triangles), got {f.shape}")
     if not np.issubdtype(f.dtype, np.integer):
         ff = as_float_array(f, "faces")
-        if np.any(ff != np.round(ff)):
+        if np.any(ff != np.round(ff)) or np.any(np.abs(ff) > 2**62):
             raise ValueError("expected integer vertex indices in faces, got non-integers")
         f = ff.astype(np.int64)
     if f.size and (f.min() < 0 or f.max() >= n_vertices):
@@ -551,9 +622,29 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
     if verts.ndim != 2:
         raise ValueError(f"expected vertices of shape (V, 3), got {verts.shape}")
     f = _as_faces(faces, len(verts))
-    t_min = float(as_float_array(t_min, "t_min"))
+    t_min = as_scalar(t_min, "t_min")
+    chunk = as_int(chunk, "chunk", 1)
     lead = o.shape[:-1]
     O, D = o.reshape(-1, 3), d.reshape(-1, 3)
+    # Scale-free: work in the frame of the mesh's bounding sphere (centre at the
+    # origin, radius 1) with unit directions, so neither huge nor tiny scenes
+    # overflow or underflow; t and the points are carried back at the end.
+    centre, size = np.zeros(3), 1.0
+    if len(f):
+        used = verts[np.unique(f)]
+        centre = used.min(axis=0) / 2.0 + used.max(axis=0) / 2.0
+        size = float(vector_norm(used - centre).max()) or 1.0
+    with np.errstate(over="ignore", invalid="ignore"):
+        O = (O - centre) / size
+        verts = (verts - centre) / size  # the vertices used are within the unit sphere
+    if O.size and not np.abs(O).max() <= 1e300:  # products of two such would overflow
+        raise ValueError(
+            "expected ray origins within 1e300 mesh sizes of the mesh, got one "
+            f"{float(np.abs(O).max()):.3g} mesh sizes away: rescale the scene")
+    dn = vector_norm(D)
+    D = normalize_rows(D, dn)
+    with np.errstate(over="ignore", invalid="ignore"):
+        t_min_s = t_min * dn / size  # t_min in the scaled units, per ray
     A, B, C = verts[f[:, 0]], verts[f[:, 1]], verts[f[:, 2]]
     e1, e2 = B - A, C - A
     n = len(O)
@@ -564,14 +655,11 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
     # every triangle (a whole image of rays mostly misses a small model).
     cand = np.zeros(n, dtype=bool)
     if len(f):
-        used = verts[np.unique(f)]
-        centre = (used.min(axis=0) + used.max(axis=0)) / 2.0
-        radius = float(np.linalg.norm(used - centre, axis=1).max()) * (1 + 1e-9) + 1e-12
-        oc = O - centre
-        a = np.sum(D * D, axis=1)
-        b = np.sum(oc * D, axis=1)
-        disc = b * b - a * (np.sum(oc * oc, axis=1) - radius**2)
-        cand = (disc >= 0) & ((-b + np.sqrt(np.maximum(disc, 0.0))) / a >= t_min)
+        radius = 1.0 + 1e-9
+        b = np.sum(O * D, axis=1)  # the sphere's centre is the origin now
+        perp = vector_norm(O - b[:, None] * D)  # distance from the centre to the ray's line
+        half = np.sqrt(np.maximum(radius**2 - np.minimum(perp, 2.0) ** 2, 0.0))
+        cand = (perp <= radius) & (-b + half >= t_min_s)
     idx_all = np.nonzero(cand)[0]
     step = max(1, int(chunk) // max(1, len(f)))
     tol = 1e-12
@@ -588,7 +676,7 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
         q = np.cross(sv, e1)
         b2 = np.sum(Dc * q, axis=-1) * inv
         t = np.sum(e2 * q, axis=-1) * inv
-        ok &= (b1 >= -tol) & (b2 >= -tol) & (b1 + b2 <= 1.0 + tol) & (t >= t_min)
+        ok &= (b1 >= -tol) & (b2 >= -tol) & (b1 + b2 <= 1.0 + tol) & (t >= t_min_s[s, None])
         t = np.where(ok, t, np.inf)
         k = np.argmin(t, axis=-1)  # nearest triangle per ray
         r = np.arange(len(k))
@@ -598,7 +686,11 @@ def ray_mesh_intersect(origin, direction, vertices, faces, t_min: float = 0.0,
         tri_out[s] = np.where(hit, k, -1)
         bary_out[s] = np.where(hit[:, None], np.stack([b1[r, k], b2[r, k]], -1), np.nan)
     hit = np.isfinite(t_out)
-    point = np.where(hit[:, None], O + np.where(hit, t_out, 0.0)[:, None] * D, np.nan)
+    tp = np.where(hit, t_out, 0.0)
+    point = np.where(hit[:, None], centre + size * (O + tp[:, None] * D), np.nan)
+    with np.errstate(over="ignore"):
+        t_out = np.where(hit, t_out * size / dn, np.inf)  # back to the units of direction
+    finite_result(t_out[hit], "ray_mesh_intersect (t in the units of a tiny direction)", dn)
     return RayHit(
         hit.reshape(lead), t_out.reshape(lead), point.reshape(lead + (3,)),
         tri_out.reshape(lead), bary_out.reshape(lead + (2,)),

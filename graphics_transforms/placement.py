@@ -27,7 +27,17 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._validate import ZERO_NORM, as_angles, as_matrices, as_vectors, unit_vectors
+from ._validate import (
+    ZERO_NORM,
+    as_angles,
+    as_flag,
+    as_matrices,
+    as_tolerance,
+    as_vectors,
+    broadcast_shapes,
+    unit_vectors,
+    vector_norm,
+)
 from .transforms import compose, rotate_axis, rotate_x, rotate_y, rotate_z, translate
 
 __all__ = [
@@ -117,13 +127,14 @@ def matrix_from_axes(X, Y, Z, position=None, atol: float = PLACEMENT_ATOL) -> np
     X = as_vectors(X, "X")
     Y = as_vectors(Y, "Y")
     Z = as_vectors(Z, "Z")
-    position = np.zeros(3) if position is None else as_vectors(position, "position")
-    try:
-        X, Y, Z = np.broadcast_arrays(X, Y, Z)
-    except ValueError as exc:
-        raise ValueError(
-            f"expected X, Y, Z stacks that broadcast, got shapes {X.shape}, {Y.shape}, {Z.shape}"
-        ) from exc
+    atol = as_tolerance(atol, "atol")
+    named = [("X", X.shape[:-1]), ("Y", Y.shape[:-1]), ("Z", Z.shape[:-1])]
+    if position is not None:
+        position = as_vectors(position, "position")
+        named.append(("position", position.shape[:-1]))
+    broadcast_shapes(*named, tails={n: (3,) for n, _ in named})
+    position = np.zeros(3) if position is None else position
+    X, Y, Z = np.broadcast_arrays(X, Y, Z)
     # check 1: unit length
     for name, v in (("X", X), ("Y", Y), ("Z", Z)):
         length = np.linalg.norm(v, axis=-1)
@@ -207,7 +218,12 @@ def frame_from_direction(nose, up_hint=(0.0, 1.0, 0.0), position=None) -> np.nda
     """
     Z = unit_vectors(nose, "nose")
     up = unit_vectors(up_hint, "up_hint")
-    position = np.zeros(3) if position is None else as_vectors(position, "position")
+    named = [("nose", Z.shape[:-1]), ("up_hint", up.shape[:-1])]
+    if position is not None:
+        position = as_vectors(position, "position")
+        named.append(("position", position.shape[:-1]))
+    broadcast_shapes(*named, tails={n: (3,) for n, _ in named})
+    position = np.zeros(3) if position is None else position
     Xr = np.cross(up, Z)  # X = up × Z  (before normalising)
     sin_angle = np.linalg.norm(Xr, axis=-1)
     bad = sin_angle < PARALLEL_SIN
@@ -221,15 +237,16 @@ def frame_from_direction(nose, up_hint=(0.0, 1.0, 0.0), position=None) -> np.nda
 class ProjectionAlignment(NamedTuple):
     """What :func:`align_rotations_from_projections` found (FIGURE 11–12; angles in radians).
 
-    ``matrix == T(position) · Rx(x_angle) · Ry(y_angle) · Rz(roll)``.
+    ``matrix == T(position) · Rx(x_angle) · Ry(y_angle) · Rz(z_angle)``.
     """
 
     #: angle of the rotation about world x (FIGURE 11), shape (...)
     x_angle: np.ndarray
     #: angle of the rotation about y (FIGURE 12), in [-π/2, π/2], shape (...)
     y_angle: np.ndarray
-    #: roll about the object's nose (+z) that brings its up to ``up``; 0 if no up given
-    roll: np.ndarray
+    #: angle γ of the third rotation, about the object's nose (+z), that brings its up to
+    #: ``up``; 0 if no up given
+    z_angle: np.ndarray
     #: the composed placement, shape (..., 4, 4)
     matrix: np.ndarray
     #: the unit direction's projection onto the y-z plane (FIGURE 11), (0, dy, dz)
@@ -262,10 +279,11 @@ def align_rotations_from_projections(
         \theta_x = -\psi = \operatorname{atan2}(-d_y, d_z), \quad
         \theta_y = \beta = \operatorname{atan2}(d_x, \sqrt{d_y^2 + d_z^2})
 
-    Read right to left (EQ 6, column vectors): first the roll ``Rz(γ)`` about
-    the nose (EQ 14), then ``Ry(θy)`` swings the nose from +z toward +x in the
-    x-z plane (EQ 13, the FIGURE 12 angle), then ``Rx(θx)`` lifts it out of the
-    x-z plane (EQ 12, the FIGURE 11 angle), then the translation (EQ 9).
+    Read right to left (EQ 6, column vectors): first the third rotation
+    ``Rz(γ)`` (``z_angle``) about the nose (EQ 14), then ``Ry(θy)`` swings the
+    nose from +z toward +x in the x-z plane (EQ 13, the FIGURE 12 angle), then
+    ``Rx(θx)`` lifts it out of the x-z plane (EQ 12, the FIGURE 11 angle), then
+    the translation (EQ 9).
     Without ``up``, ``γ = 0``; with ``up``, ``γ`` turns the aircraft's up (+y)
     toward the part of ``up`` perpendicular to ``d``, and the matrix then
     equals :func:`frame_from_direction` ``(direction, up, position)``.
@@ -286,7 +304,7 @@ def align_rotations_from_projections(
     Returns
     -------
     ProjectionAlignment
-        ``(x_angle, y_angle, roll, matrix, yz_projection, xz_projection)``,
+        ``(x_angle, y_angle, z_angle, matrix, yz_projection, xz_projection)``,
         angles of shape (...) in radians, matrix of shape (..., 4, 4).
 
     Raises
@@ -296,6 +314,15 @@ def align_rotations_from_projections(
         ``up`` zero or parallel to ``direction``.
     """
     d = unit_vectors(direction, "direction")
+    allow_degenerate = as_flag(allow_degenerate, "allow_degenerate")
+    named = [("direction", d.shape[:-1])]
+    if up is not None:
+        up = unit_vectors(up, "up")
+        named.append(("up", up.shape[:-1]))
+    if position is not None:
+        position = as_vectors(position, "position")
+        named.append(("position", position.shape[:-1]))
+    broadcast_shapes(*named, tails={n: (3,) for n, _ in named})
     dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
     r = np.hypot(dy, dz)  # length of the projection onto the y-z plane (FIGURE 11)
     degenerate = r < PARALLEL_SIN
@@ -313,7 +340,7 @@ def align_rotations_from_projections(
     xz_projection = np.stack([dx, np.zeros_like(dx), r], axis=-1)
     A = compose(rotate_x(x_angle), rotate_y(y_angle))  # nose: z -> d
     if up is None:
-        roll = np.zeros_like(x_angle)
+        z_angle = np.zeros_like(x_angle)
     else:
         u = unit_vectors(up, "up")
         u_obj = np.einsum("...ji,...j->...i", A[..., :3, :3], u)  # up in object space: Aᵀ u
@@ -321,11 +348,11 @@ def align_rotations_from_projections(
         bad = sin_angle < PARALLEL_SIN
         if np.any(bad):
             raise _parallel_error("direction", "up", sin_angle, bad)
-        roll = np.arctan2(-u_obj[..., 0], u_obj[..., 1])  # Rz(γ)·y = (-sin γ, cos γ, 0) ∥ u_obj
-    M = compose(A, rotate_z(roll))
+        z_angle = np.arctan2(-u_obj[..., 0], u_obj[..., 1])  # Rz(γ)·y = (-sin γ, cos γ, 0) ∥ u_obj
+    M = compose(A, rotate_z(z_angle))
     if position is not None:
         M = compose(translate(as_vectors(position, "position")), M)
-    return ProjectionAlignment(x_angle, y_angle, roll, M, yz_projection, xz_projection)
+    return ProjectionAlignment(x_angle, y_angle, z_angle, M, yz_projection, xz_projection)
 
 
 def is_rigid_motion(M, atol: float = PLACEMENT_ATOL):
@@ -350,9 +377,11 @@ def is_rigid_motion(M, atol: float = PLACEMENT_ATOL):
     rigid_motion_report : says *why* a matrix is not rigid.
     """
     M = as_matrices(M, "M", 4)
+    atol = as_tolerance(atol, "atol")
     A = M[..., :3, :3]
-    ortho = np.abs(np.swapaxes(A, -1, -2) @ A - np.eye(3)).max(axis=(-2, -1))
-    det = np.linalg.det(A)
+    with np.errstate(over="ignore", invalid="ignore"):  # huge entries: not rigid (inf > atol)
+        ortho = np.abs(np.swapaxes(A, -1, -2) @ A - np.eye(3)).max(axis=(-2, -1))
+        det = np.linalg.det(A)
     bottom = np.abs(M[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1)
     ok = (ortho <= atol) & (np.abs(det - 1.0) <= atol) & (bottom <= atol)
     return bool(ok) if ok.ndim == 0 else ok
@@ -403,6 +432,7 @@ def rigid_motion_report(M, atol: float = PLACEMENT_ATOL) -> RigidMotionReport:
         ``(rigid, kinds, reasons)``.
     """
     M = _one_4x4(M)
+    atol = as_tolerance(atol, "atol")
     kinds, reasons = [], []
     b = M[3]
     if np.abs(b[:3]).max() > atol:
@@ -424,14 +454,18 @@ def rigid_motion_report(M, atol: float = PLACEMENT_ATOL) -> RigidMotionReport:
                 f"homogeneous divide this scales every point by 1/w = {1 / b[3]:.4g} (EQ 11)"
             )
     A = M[:3, :3]
-    lengths = np.linalg.norm(A, axis=0)
-    det = float(np.linalg.det(A))
+    lengths = vector_norm(A.T)  # column lengths, scaled: no overflow for huge entries
+    sign, logdet = np.linalg.slogdet(A)  # det without overflow to inf - inf = NaN
+    with np.errstate(over="ignore"):
+        det = float(sign * np.exp(logdet))
+    cols = A.T / np.where(lengths > 0, lengths, 1.0)[:, None]
     cos = np.zeros(3)
     pairs = ((0, 1), (1, 2), (2, 0))
     names = "XYZ"
     for k, (i, j) in enumerate(pairs):
-        denom = lengths[i] * lengths[j]
-        cos[k] = (A[:, i] @ A[:, j]) / denom if denom > ZERO_NORM else 0.0
+        with np.errstate(over="ignore"):  # huge columns: inf > ZERO_NORM, fine
+            denom = lengths[i] * lengths[j]
+        cos[k] = cols[i] @ cols[j] if denom > ZERO_NORM else 0.0
     worst = int(np.argmax(np.abs(cos)))
     sheared = abs(cos[worst]) > atol
     if sheared:
@@ -516,5 +550,8 @@ def rotate_about_point(point, axis, angle) -> np.ndarray:
     """
     p = as_vectors(point, "point")
     angle = as_angles(angle, "angle")
+    axis = as_vectors(axis, "axis")
+    broadcast_shapes(("point", p.shape[:-1]), ("axis", axis.shape[:-1]), ("angle", angle.shape),
+                     tails={"point": (3,), "axis": (3,)})
     R = rotate_axis(axis, angle)
     return compose(translate(p), R, translate(-p))  # T(p) · R · T(-p)

@@ -8,7 +8,11 @@ The book's section on quaternions (EQ 20-28) in code:
   :func:`quat_rotate` (the modern ``q·v·q⁻¹``), :func:`quat_rotate_book` (EQ 24 as
   printed, ``q⁻¹·v·q``), :func:`quat_to_matrix`, :func:`quat_from_matrix`;
 - the double cover q ≡ −q (EQ 28): :func:`quat_canonical`, :func:`quat_angle_between`;
-- interpolation: :func:`slerp`, and :func:`lerp` / :func:`nlerp` to compare with.
+- interpolation: :func:`slerp`, and :func:`lerp` / :func:`nlerp` to compare with;
+  :func:`slerp_keys` through several keys;
+- measuring and drawing them (notebook 05): :func:`quat_angular_velocity`,
+  :func:`quat_angular_speed`, :func:`nlerp_angular_speed` (exact), and
+  :func:`quat_stereographic` / :func:`quat_from_stereographic` (S³ drawn in 3-D).
 
 Conventions (the default here is ...)
 -------------------------------------
@@ -37,11 +41,19 @@ import numpy as np
 from ._validate import (
     ZERO_NORM,
     as_angles,
+    as_flag,
     as_float_array,
     as_quaternions,
     as_rotation_matrices,
+    as_shape,
     as_vectors,
+    broadcast_shapes,
+    finite_result,
+    normalize_rows,
+    quiet_overflow as _quiet,
+    real_array,
     unit_vectors,
+    vector_norm,
 )
 
 __all__ = [
@@ -63,6 +75,12 @@ __all__ = [
     "slerp",
     "lerp",
     "nlerp",
+    "quat_stereographic",
+    "quat_from_stereographic",
+    "quat_angular_velocity",
+    "quat_angular_speed",
+    "nlerp_angular_speed",
+    "slerp_keys",
 ]
 
 
@@ -79,12 +97,12 @@ def quat_identity(shape=()) -> np.ndarray:
     -------
     q : ndarray, shape ``shape + (4,)``
     """
-    shape = (shape,) if np.ndim(shape) == 0 else tuple(shape)
-    q = np.zeros(shape + (4,))
+    q = np.zeros(as_shape(shape, "shape", 4) + (4,))
     q[..., 0] = 1.0
     return q
 
 
+@_quiet
 def quat_multiply(p, q) -> np.ndarray:
     """Quaternion product ``p·q`` (EQ 20).
 
@@ -104,9 +122,10 @@ def quat_multiply(p, q) -> np.ndarray:
     """
     p = as_vectors(p, "p", 4)
     q = as_vectors(q, "q", 4)
+    lead = broadcast_shapes(("p", p.shape[:-1]), ("q", q.shape[:-1]), tails={"p": (4,), "q": (4,)})
     ps, px, py, pz = (p[..., i] for i in range(4))
     qs, qx, qy, qz = (q[..., i] for i in range(4))
-    out = np.empty(np.broadcast_shapes(p.shape, q.shape))
+    out = np.empty(lead + (4,))
     # Two scratch buffers, reused for all 16 products (few temporaries, 10^6 pairs fast).
     acc = np.empty(out.shape[:-1])
     tmp = np.empty(out.shape[:-1])
@@ -127,7 +146,7 @@ def quat_multiply(p, q) -> np.ndarray:
     mul(ps, qz, out=acc); mul(pz, qs, out=tmp); acc += tmp
     mul(px, qy, out=tmp); acc += tmp
     mul(py, qx, out=tmp); np.subtract(acc, tmp, out=out[..., 3])
-    return out
+    return finite_result(out, "quat_multiply", p, q)
 
 
 def quat_conjugate(q) -> np.ndarray:
@@ -159,7 +178,7 @@ def quat_norm(q) -> np.ndarray:
     norm : ndarray, shape (...)
     """
     q = as_vectors(q, "q", 4)
-    return np.sqrt(np.einsum("...i,...i->...", q, q))
+    return finite_result(vector_norm(q), "quat_norm", q)  # scaled: |(1e308, 1e308, 0, 0)| is finite
 
 
 def quat_inverse(q) -> np.ndarray:
@@ -180,8 +199,9 @@ def quat_inverse(q) -> np.ndarray:
         For a zero quaternion (it has no inverse) or bad shape / non-finite input.
     """
     q = as_quaternions(q, "q")
-    n2 = np.einsum("...i,...i->...", q, q)[..., None]
-    return quat_conjugate(q) / n2  # EQ 22
+    n = vector_norm(q, keepdims=True)
+    # EQ 22, as conj(q̂)/‖q‖ with q̂ = q/‖q‖: ‖q‖² would overflow for huge q
+    return quat_conjugate(normalize_rows(q, n[..., 0])) / n
 
 
 def quat_normalize(q) -> np.ndarray:
@@ -204,6 +224,7 @@ def quat_normalize(q) -> np.ndarray:
     return as_quaternions(q, "q", normalize=True)  # EQ 23
 
 
+@_quiet
 def quat_dot(p, q) -> np.ndarray:
     """4-D dot product ``p•q = s1 s2 + x1 x2 + y1 y2 + z1 z2``.
 
@@ -220,7 +241,8 @@ def quat_dot(p, q) -> np.ndarray:
     """
     p = as_vectors(p, "p", 4)
     q = as_vectors(q, "q", 4)
-    return np.einsum("...i,...i->...", p, q)
+    broadcast_shapes(("p", p.shape[:-1]), ("q", q.shape[:-1]), tails={"p": (4,), "q": (4,)})
+    return finite_result(np.einsum("...i,...i->...", p, q), "quat_dot", p, q)
 
 
 def quat_canonical(q) -> np.ndarray:
@@ -272,7 +294,7 @@ def quat_from_axis_angle(axis, angle) -> np.ndarray:
     """
     u = unit_vectors(axis, "axis")
     half = 0.5 * as_angles(angle, "angle")
-    shape = np.broadcast_shapes(u.shape[:-1], half.shape)
+    shape = broadcast_shapes(("axis", u.shape[:-1]), ("angle", half.shape), tails={"axis": (3,)})
     out = np.empty(shape + (4,))
     out[..., 0] = np.cos(half)  # EQ 27
     out[..., 1:] = np.sin(half)[..., None] * u  # EQ 27
@@ -411,10 +433,12 @@ def quat_rotate(q, v, *, check_finite=True) -> np.ndarray:
     v : array_like, shape (..., 3)
         Leading dimensions broadcast with those of ``q``.
     check_finite : bool, keyword-only
-        If True (default), NaN or inf in ``v`` raises ``ValueError``. The test
-        reads ``v`` once more, which adds about half the time of rotating 10^6
-        vectors with one quaternion; pass False (as ``scipy.linalg`` allows) when
-        ``v`` is known to be finite and speed matters. Only that fast path uses
+        If True (default), NaN or inf in ``v`` raises ``ValueError``, and so does a
+        result that would overflow. For one quaternion and many vectors the test
+        is one BLAS dot product ``v•v`` (it reads ``v`` once and allocates
+        nothing), about a quarter of the time of the rotation at 10^6 vectors;
+        pass False (as ``scipy.linalg`` allows) when ``v`` is known to be finite
+        and speed matters (NaN/inf then pass through). Only that fast path uses
         it: small inputs (< 4096 numbers), stacks of quaternions and ``q`` itself
         are always checked.
 
@@ -422,37 +446,47 @@ def quat_rotate(q, v, *, check_finite=True) -> np.ndarray:
     -------
     v_rot : ndarray, shape broadcast(q[..., 0], v[..., 0]) + (3,)
     """
+    check_finite = as_flag(check_finite, "check_finite")
     q = as_quaternions(q, "q")
     R = quat_to_matrix(q)
     if q.ndim == 1:
         # One rotation, many vectors: convert once, then (R @ Vᵀ)ᵀ is one BLAS call.
-        v = _large_vectors(v, "v", check_finite)
+        v, bounded = _large_vectors(v, "v", check_finite)
         flat = v.reshape(-1, 3)
-        return (R @ flat.T).T.reshape(v.shape)
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = (R @ flat.T).T.reshape(v.shape)
+        return out if bounded else finite_result(out, "quat_rotate", v)
     v = as_vectors(v, "v")
-    return np.einsum("...ij,...j->...i", R, v)
+    broadcast_shapes(("q", q.shape[:-1]), ("v", v.shape[:-1]), tails={"q": (4,), "v": (3,)})
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = np.einsum("...ij,...j->...i", R, v)
+    return finite_result(out, "quat_rotate", v)
 
 
 def _large_vectors(x, name, check_finite=True):
-    """``as_vectors`` with a one-pass finiteness test for big arrays.
+    """``(as_vectors(x), bounded)`` with a cheap finiteness test for big arrays.
 
-    ``np.isfinite(a).all()`` costs as much as the rotation itself at 10^6
-    vectors; the plain sum reads the array once, writes nothing, and is
-    non-finite whenever an entry is (or on overflow, when the full check decides).
+    ``np.isfinite(a).all()`` allocates a boolean array as large as the input and
+    costs as much as the rotation itself at 10^6 vectors. Instead one BLAS dot
+    product ``v•v`` reads the array once and allocates nothing: it is finite
+    exactly when every entry is, and then every ``|v| < 1.4e154``, so the rotated
+    vectors cannot overflow (``bounded``). When it is not finite the full check
+    decides (NaN/inf are refused; huge finite entries pass with ``bounded``
+    False, and the caller checks the result). ``check_finite=False`` skips all
+    of it (the result may then hold NaN/inf).
     """
-    try:
-        a = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        a = None
-    if a is None or a.size < 4096 or a.ndim < 1 or a.shape[-1] != 3:
-        return as_vectors(x, name)
+    a, _ = real_array(x)
+    if a is None or a.size < 4096 or a.ndim < 1 or a.shape[-1] != 3 or not (
+            a.flags.c_contiguous or a.flags.f_contiguous):
+        return as_vectors(x, name), False
     if not check_finite:
-        return a
+        return a, True
+    flat = a.ravel(order="K")  # a view: the array is contiguous
     with np.errstate(over="ignore", invalid="ignore"):
-        total = np.add.reduce(a.reshape(-1))  # one SIMD pass, no temporaries
-    if not np.isfinite(total):
-        return as_vectors(a, name)  # raises on NaN / inf; passes on mere overflow
-    return a
+        s = np.dot(flat, flat)  # BLAS, one read, no temporaries
+    if np.isfinite(s):
+        return a, True
+    return as_vectors(a, name), False  # raises on NaN / inf; passes on huge values
 
 
 def quat_rotate_book(q, v) -> np.ndarray:
@@ -476,10 +510,11 @@ def quat_rotate_book(q, v) -> np.ndarray:
     -------
     v_rot : ndarray, shape broadcast(q[..., 0], v[..., 0]) + (3,)
     """
-    q = as_quaternions(q, "q")
+    q = as_quaternions(q, "q", normalize=True)  # q⁻¹·v·q does not depend on ‖q‖
     v = as_vectors(v, "v")
+    broadcast_shapes(("q", q.shape[:-1]), ("v", v.shape[:-1]), tails={"q": (4,), "v": (3,)})
     vq = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)  # [0, v]
-    out = quat_multiply(quat_multiply(quat_inverse(q), vq), q)  # EQ 24
+    out = quat_multiply(quat_multiply(quat_conjugate(q), vq), q)  # EQ 24 (unit q: q⁻¹ = q̄)
     return out[..., 1:]
 
 
@@ -503,6 +538,7 @@ def quat_angle_between(p, q) -> np.ndarray:
     """
     p = as_quaternions(p, "p", normalize=True)
     q = as_quaternions(q, "q", normalize=True)
+    broadcast_shapes(("p", p.shape[:-1]), ("q", q.shape[:-1]), tails={"p": (4,), "q": (4,)})
     d = np.einsum("...i,...i->...", p, q)
     q = np.where(d[..., None] < 0, -q, q)
     a = np.linalg.norm(q - p, axis=-1)
@@ -515,6 +551,8 @@ def _interp_inputs(q1, q2, t, normalize):
     q1 = as_quaternions(q1, "q1", normalize=normalize)
     q2 = as_quaternions(q2, "q2", normalize=normalize)
     t = as_float_array(t, "t")
+    broadcast_shapes(("q1", q1.shape[:-1]), ("q2", q2.shape[:-1]), ("t", t.shape),
+                     tails={"q1": (4,), "q2": (4,)})
     return q1, q2, t
 
 
@@ -523,6 +561,7 @@ def _perpendicular(q):
     return q[..., [1, 0, 3, 2]] * np.array([-1.0, 1.0, -1.0, 1.0])
 
 
+@_quiet
 def slerp(q1, q2, t, *, shortest=True) -> np.ndarray:
     """Spherical linear interpolation between orientations ``q1`` (t=0) and ``q2`` (t=1).
 
@@ -539,8 +578,11 @@ def slerp(q1, q2, t, *, shortest=True) -> np.ndarray:
     q1, q2 : array_like, shape (..., 4)
         Non-zero; normalised here.
     t : float or array_like
-        Interpolation parameter (0 gives ``q1``, 1 gives ``q2``; values outside
-        ``[0, 1]`` extrapolate along the same arc).
+        Interpolation parameter (0 gives ``q1``, 1 gives ``q2``); values outside
+        [0, 1] extrapolate along the same path (no clamping: further along the
+        same great arc), the same rule as :func:`lerp`, :func:`nlerp` and the
+        ``interpolate_*`` functions; a value so large that ``t·Ω`` overflows is
+        refused.
     shortest : bool, keyword-only
         If True (default), flip ``q2`` to ``−q2`` when ``q1•q2 < 0`` (the same
         orientation, EQ 28) so the path is the short way round (at most 180° of
@@ -562,6 +604,7 @@ def slerp(q1, q2, t, *, shortest=True) -> np.ndarray:
     ``t``; for ``q2 = −q1`` with ``shortest=False`` the arc of length π in 4-D
     (a full 360° turn) runs through an arbitrary perpendicular quaternion.
     """
+    shortest = as_flag(shortest, "shortest")
     q1, q2, t = _interp_inputs(q1, q2, t, normalize=True)
     d = np.einsum("...i,...i->...", q1, q2)
     if shortest:
@@ -578,7 +621,7 @@ def slerp(q1, q2, t, *, shortest=True) -> np.ndarray:
         p_hat = np.where(degenerate[..., None], _perpendicular(q1), p / safe)
     else:
         p_hat = p / pn[..., None]
-    theta = t * omega
+    theta = finite_result(t * omega, "slerp (t·Ω)", t)
     c, s = np.cos(theta), np.sin(theta)
     if q1.ndim == 1 and p_hat.ndim == 1:
         # Two keys, many times: one (T, 2) @ (2, 4) product.
@@ -587,6 +630,7 @@ def slerp(q1, q2, t, *, shortest=True) -> np.ndarray:
     return c[..., None] * q1 + s[..., None] * p_hat
 
 
+@_quiet
 def lerp(q1, q2, t) -> np.ndarray:
     """Plain linear interpolation ``(1−t)·q1 + t·q2``, **not** normalised.
 
@@ -600,6 +644,9 @@ def lerp(q1, q2, t) -> np.ndarray:
     q1, q2 : array_like, shape (..., 4)
         Used as given (not normalised).
     t : float or array_like
+        0 gives ``q1``, 1 gives ``q2``; values outside [0, 1] extrapolate along
+        the same path (no clamping), as in :func:`slerp`; a value so large that
+        the result overflows is refused.
 
     Returns
     -------
@@ -607,7 +654,7 @@ def lerp(q1, q2, t) -> np.ndarray:
     """
     q1, q2, t = _interp_inputs(q1, q2, t, normalize=False)
     t = t[..., None]
-    return (1.0 - t) * q1 + t * q2
+    return finite_result((1.0 - t) * q1 + t * q2, "lerp", q1, q2, t)
 
 
 def nlerp(q1, q2, t, *, shortest=True) -> np.ndarray:
@@ -621,6 +668,9 @@ def nlerp(q1, q2, t, *, shortest=True) -> np.ndarray:
     q1, q2 : array_like, shape (..., 4)
         Non-zero; normalised here.
     t : float or array_like
+        0 gives ``q1``, 1 gives ``q2``; values outside [0, 1] extrapolate along
+        the same path (no clamping), as in :func:`slerp`; a value so large that
+        the straight line overflows is refused.
     shortest : bool, keyword-only
         Flip ``q2`` to ``−q2`` when ``q1•q2 < 0`` (default True), as in :func:`slerp`.
 
@@ -636,16 +686,279 @@ def nlerp(q1, q2, t, *, shortest=True) -> np.ndarray:
         with ``shortest=False`` at ``t = 0.5``), where no direction exists; use
         :func:`slerp` there.
     """
+    shortest = as_flag(shortest, "shortest")
     q1, q2, _ = _interp_inputs(q1, q2, t, normalize=True)
     if shortest:
         d = np.einsum("...i,...i->...", q1, q2)
         q2 = np.where(d[..., None] < 0, -q2, q2)
     q = lerp(q1, q2, t)
-    n = np.linalg.norm(q, axis=-1, keepdims=True)
+    n = vector_norm(q)  # scaled: far along the line |q| may exceed the largest float
     if np.any(n < ZERO_NORM):
         raise ValueError(
             "expected nlerp's straight line to miss the zero quaternion, got |q| = "
             f"{float(n.min()):.3g}: q2 = -q1 with shortest=False at t = 0.5 has no "
             "direction; use slerp"
         )
-    return q / n
+    return normalize_rows(q, n)
+
+
+# --------------------------------------------------------------------------- S³ made visible, speed, keys
+def quat_stereographic(q, pole=None, *, allow_pole=False) -> np.ndarray:
+    """Stereographic projection of unit quaternions (the sphere S³ in 4-D) to 3-D.
+
+    No EQ of its own: it draws EQ 27-28's unit quaternions as points of space.
+    From the default pole ``−1 = [−1, 0, 0, 0]`` it is::
+
+        p = v / (1 + s)          for q / ‖q‖ = [s, v]
+          = tan(θ/4) · axis      for q = [cos(θ/2), sin(θ/2)·axis]   (EQ 27)
+
+    (the *modified Rodrigues parameters*; scipy's ``Rotation.as_mrp`` without
+    its choice of sign). So the identity is the origin, a rotation by θ lies
+    along its axis at distance ``tan(θ/4)``, the half turns (θ = 180°) fill the
+    unit sphere, and ``−q`` (the same rotation, EQ 28) is the inversion of
+    ``q`` through that sphere, ``−p / |p|²``: outside it. Great circles of S³
+    (slerp's paths) become circles, or lines through the origin when they pass
+    through the identity; the projection preserves angles, not lengths.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero; normalised here.
+    pole : array_like, shape (4,), optional
+        The point of S³ sent to infinity (default ``[−1, 0, 0, 0]``). S³ is
+        first turned by the left multiplication ``q ↦ −n̄·q`` (an isometry)
+        that carries the pole ``n`` to ``−1``.
+    allow_pole : bool, keyword-only
+        If False (default), a ``q`` at the pole (within 1e-12) raises
+        ``ValueError``; if True its image is ``inf`` in every component (the
+        caller clips or hides it).
+
+    Returns
+    -------
+    p : ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        For a zero quaternion, bad shapes or non-finite values, and (unless
+        ``allow_pole``) a ``q`` at the pole.
+    """
+    q = as_quaternions(q, "q", normalize=True)
+    allow_pole = as_flag(allow_pole, "allow_pole")
+    if pole is not None:
+        n = as_quaternions(pole, "pole", normalize=True)
+        if n.shape != (4,):
+            raise ValueError(f"expected one pole of shape (4,), got {n.shape}")
+        q = quat_multiply(-quat_conjugate(n), q)  # carries the pole n to -1
+    den = 1.0 + q[..., :1]
+    at_pole = den[..., 0] < ZERO_NORM
+    if np.any(at_pole):
+        if not allow_pole:
+            raise ValueError(
+                "expected quaternions away from the projection's pole, got one at the pole "
+                "(it goes to infinity): pass allow_pole=True to get inf there, or another pole")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            p = q[..., 1:] / np.where(at_pole[..., None], 1.0, den)
+        return np.where(at_pole[..., None], np.inf, p)
+    return q[..., 1:] / den
+
+
+def quat_from_stereographic(p, pole=None) -> np.ndarray:
+    """The unit quaternion whose :func:`quat_stereographic` image is ``p`` (its inverse).
+
+    No EQ of its own (see :func:`quat_stereographic`). From the pole ``−1``::
+
+        q = [1 − |p|², 2 p] / (1 + |p|²)
+
+    Parameters
+    ----------
+    p : array_like, shape (..., 3)
+        Finite points of 3-D space.
+    pole : array_like, shape (4,), optional
+        The same pole as given to :func:`quat_stereographic`.
+
+    Returns
+    -------
+    q : ndarray, shape (..., 4)
+        Unit quaternions (the sign is the one that was projected, not canonical).
+    """
+    p = as_vectors(p, "p")
+    n2 = np.einsum("...i,...i->...", p, p)[..., None]
+    q = np.concatenate([1.0 - n2, 2.0 * p], axis=-1) / (1.0 + n2)
+    if pole is not None:
+        n = as_quaternions(pole, "pole", normalize=True)
+        if n.shape != (4,):
+            raise ValueError(f"expected one pole of shape (4,), got {n.shape}")
+        q = quat_multiply(-n, q)  # undo q ↦ −n̄·q
+    return q
+
+
+def _samples(q, t, name="q"):
+    """Quaternion samples (N, ..., 4), normalised, and their times (N,), strictly increasing."""
+    q = as_quaternions(q, name, normalize=True)
+    t = as_float_array(t, "t")
+    if t.ndim != 1 or t.shape[0] < 2:
+        raise ValueError(f"expected t as a 1-D array of at least 2 times, got shape {t.shape}")
+    if q.ndim < 2 or q.shape[0] != t.shape[0]:
+        raise ValueError(
+            f"expected one quaternion per time, {name} of shape ({t.shape[0]}, ..., 4), "
+            f"got {q.shape}")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("expected strictly increasing times t, got a step <= 0")
+    return q, t
+
+
+def quat_angular_velocity(q, t):
+    """Angular velocity of a sampled orientation path, by finite differences (world frame).
+
+    No EQ of its own; it measures what the interpolations of FIGURE 19, 23, 26
+    and slerp do between their keys. Between samples ``i`` and ``i + 1`` the
+    increment ``Δ = q[i+1]·q[i]⁻¹`` (with :func:`quat_rotate`'s convention,
+    ``R[i+1] = R(Δ)·R[i]``: a turn about a world axis) is a rotation by some
+    angle about some axis; ``ω = axis · angle / (t[i+1] − t[i])``. ``q`` and
+    ``−q`` count as the same orientation (EQ 28), so a sign flip between
+    samples is not a half turn.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, ..., 4)
+        Orientations at the times ``t`` (normalised here, so a not-unit
+        quaternion such as :func:`lerp`'s counts as its direction).
+    t : array_like, shape (N,)
+        Strictly increasing times, ``N >= 2``.
+
+    Returns
+    -------
+    t_mid : ndarray, shape (N − 1,)
+        The midpoints of the time steps.
+    omega : ndarray, shape (N − 1, ..., 3)
+        Radians per unit of ``t``.
+    """
+    q, t = _samples(q, t)
+    d = quat_multiply(q[1:], quat_conjugate(q[:-1]))  # unit: conjugate = inverse (EQ 22)
+    d = np.where(d[..., :1] < 0, -d, d)  # the short increment (EQ 28)
+    v = d[..., 1:]
+    vn = np.linalg.norm(v, axis=-1, keepdims=True)
+    angle = 2.0 * np.arctan2(vn, d[..., :1])
+    # axis * angle = v * angle / |v|, which tends to 2 v / s for tiny |v|
+    factor = np.where(vn > ZERO_NORM, angle / np.where(vn > ZERO_NORM, vn, 1.0),
+                      2.0 / d[..., :1])
+    dt = np.diff(t).reshape((-1,) + (1,) * (v.ndim - 1))
+    return 0.5 * (t[1:] + t[:-1]), v * factor / dt
+
+
+def quat_angular_speed(q, t):
+    """Angular speed ``|ω|`` of a sampled orientation path (see :func:`quat_angular_velocity`).
+
+    No EQ of its own. Slerp's speed is constant, equal to the angle between its
+    keys; nlerp's is fastest in the middle (:func:`nlerp_angular_speed`).
+
+    Parameters
+    ----------
+    q : array_like, shape (N, ..., 4)
+    t : array_like, shape (N,)
+
+    Returns
+    -------
+    t_mid : ndarray, shape (N − 1,)
+    speed : ndarray, shape (N − 1, ...)
+        Radians per unit of ``t``, ``>= 0``.
+    """
+    t_mid, omega = quat_angular_velocity(q, t)
+    return t_mid, np.linalg.norm(omega, axis=-1)
+
+
+@_quiet  # huge t: the speed tends to 0 (4k/inf), not an error
+def nlerp_angular_speed(angle, t) -> np.ndarray:
+    """Angular speed of :func:`nlerp` between two keys a rotation ``angle`` apart (exact).
+
+    No EQ of its own. The straight chord between unit quaternions ``Ω = angle/2``
+    apart in 4-D, projected back to the sphere, turns at::
+
+        ω(t) = 4·tan(angle/4) / (1 + (2t − 1)²·tan²(angle/4))
+
+    radians per unit ``t``: slowest at the keys, fastest at ``t = 1/2``, with
+    ``max/min = 1/cos²(angle/4)`` (1.17 at 90°, 2 at 180°); its integral over
+    ``[0, 1]`` is ``angle``. Slerp turns at the constant ``angle``.
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Rotation angle of the path, radians, in ``[0, 2π)``: up to π the short
+        way, beyond the long way round (``2π`` would pass through ``q = 0``).
+    t : float or array_like
+        Broadcasts with ``angle``.
+
+    Returns
+    -------
+    speed : ndarray, shape broadcast(angle, t)
+    """
+    angle = as_float_array(angle, "angle")
+    t = as_float_array(t, "t")
+    broadcast_shapes(("angle", angle.shape), ("t", t.shape))
+    if np.any(angle < 0) or np.any(angle >= 2 * np.pi):
+        raise ValueError(
+            "expected a path angle in [0, 2π) radians (2π: nlerp's chord passes through "
+            f"q = 0), got {float(np.max(np.abs(angle))):.6g}")
+    k = np.tan(0.25 * angle)
+    return 4.0 * k / (1.0 + (2.0 * t - 1.0) ** 2 * k * k)
+
+
+def slerp_keys(keys, t, times=None, *, shortest=True) -> np.ndarray:
+    """Slerp through several key orientations, one segment after the other.
+
+    No EQ of its own (slerp: Shoemake 1985). Between consecutive keys the path
+    is :func:`slerp`; at each key it continues into the next segment, so the
+    orientation is continuous but the angular velocity jumps there (in size
+    when the segments' angles per unit time differ, in direction when their
+    axes do). Animation systems smooth those jumps with quaternion splines.
+
+    Parameters
+    ----------
+    keys : array_like, shape (K, 4)
+        ``K >= 2`` key quaternions (normalised here).
+    t : float or array_like
+        Times; outside ``[times[0], times[-1]]`` the path holds the first or
+        last key.
+    times : array_like, shape (K,), optional
+        Strictly increasing key times; default ``0, 1, …, K − 1``.
+    shortest : bool, keyword-only
+        If True (default), each key's sign is chosen on the side of the one
+        before (``k[i]•k[i+1] >= 0``), so every segment goes the short way and
+        consecutive segments join without a jump between ``q`` and ``−q``.
+
+    Returns
+    -------
+    q : ndarray, shape t.shape + (4,)
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        For fewer than 2 keys, keys not of shape (K, 4), a zero key, times of
+        the wrong length or not increasing, non-finite ``t``.
+    """
+    k = as_quaternions(keys, "keys", normalize=True)
+    shortest = as_flag(shortest, "shortest")
+    if k.ndim != 2 or k.shape[0] < 2:
+        raise ValueError(f"expected keys of shape (K, 4) with K >= 2, got {k.shape}")
+    K = k.shape[0]
+    if times is None:
+        tk = np.arange(K, dtype=float)
+    else:
+        tk = as_float_array(times, "times")
+        if tk.shape != (K,):
+            raise ValueError(f"expected times of shape ({K},), one per key, got {tk.shape}")
+        if np.any(np.diff(tk) <= 0):
+            raise ValueError("expected strictly increasing key times, got a step <= 0")
+    t = as_float_array(t, "t")
+    if shortest:
+        k = k.copy()
+        for i in range(1, K):
+            if np.dot(k[i - 1], k[i]) < 0:
+                k[i] = -k[i]
+    tc = np.clip(t, tk[0], tk[-1])
+    seg = np.clip(np.searchsorted(tk, tc, side="right") - 1, 0, K - 2)
+    u = (tc - tk[seg]) / (tk[seg + 1] - tk[seg])
+    flat = slerp(k[seg.ravel()], k[seg.ravel() + 1], u.ravel(), shortest=shortest)
+    return flat.reshape(t.shape + (4,))

@@ -19,10 +19,14 @@ import numpy as np
 
 from .axis_angle import matrix_from_axis_angle
 from ._validate import (
+    FLOAT_MAX,
     as_angles,
     as_float_array,
     as_matrices,
+    as_shape,
+    as_square_matrices,
     as_vectors,
+    finite_result,
 )
 
 __all__ = [
@@ -78,8 +82,7 @@ def identity(shape: tuple[int, ...] | int = ()) -> np.ndarray:
     -------
     I : ndarray, shape (*shape, 4, 4)
     """
-    shape = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
-    return _eye_stack(shape)
+    return _eye_stack(as_shape(shape, "shape", 16))
 
 
 def translate(tx, ty=None, tz=None) -> np.ndarray:
@@ -165,6 +168,12 @@ def homogeneous_scale(s) -> np.ndarray:
     if np.any(s == 0):
         raise ValueError(
             "expected a non-zero scale s for homogeneous_scale (EQ 11 stores 1/s), got s = 0"
+        )
+    tiny = np.abs(s) < 1.0 / FLOAT_MAX
+    if np.any(tiny):
+        raise ValueError(
+            "expected a scale s whose reciprocal 1/s (EQ 11 stores it) is a float, "
+            f"got s = {float(s[tiny].ravel()[0]) if s.ndim else float(s):.3g}: 1/s overflows"
         )
     H = _eye_stack(s.shape)
     H[..., 3, 3] = 1.0 / s  # EQ 11
@@ -277,12 +286,14 @@ def compose(*matrices) -> np.ndarray:
     n = n if n in (3, 4) else 4
     arrays = [as_matrices(m, f"M{i + 1}", n) for i, m in enumerate(matrices)]
     try:
-        return reduce(np.matmul, arrays)  # EQ 6: M = M1 M2 ... Mn
+        with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused just below
+            M = reduce(np.matmul, arrays)  # EQ 6: M = M1 M2 ... Mn
     except ValueError:
         shapes = ", ".join(str(a.shape) for a in arrays)
         raise ValueError(
             f"expected matrix stacks whose leading shapes broadcast, got {shapes}"
         ) from None
+    return finite_result(M, "compose", *arrays)
 
 
 def row_vector_form(M) -> np.ndarray:
@@ -299,9 +310,7 @@ def row_vector_form(M) -> np.ndarray:
     -------
     M_row : ndarray, same shape (the transpose of each matrix)
     """
-    a = as_float_array(M, "M")
-    if a.ndim < 2 or a.shape[-1] != a.shape[-2]:
-        raise ValueError(f"expected M of shape (..., 4, 4) or (..., 3, 3), got {a.shape}")
+    a = as_square_matrices(M, "M", (3, 4))
     return np.swapaxes(a, -1, -2)
 
 
@@ -399,15 +408,17 @@ def transform_points(M, points) -> np.ndarray:
         (a point at infinity).
     """
     M, p = _points_and_matrix(M, points, "points")
-    if _is_affine(M):
-        if M.ndim == 2:
-            out = p @ M[:3, :3].T  # EQ 8: rows (a b c), (e f g), (i j k) ...
-            out += M[:3, 3]  # ... plus the last column (d, h, m)
-            return out
-        out = (M[..., :3, :3] @ p[..., None])[..., 0]
-        out += M[..., :3, 3]
-        return out
-    h = (M[..., :3] @ p[..., None])[..., 0] + M[..., 3]  # M [x y z 1]^T
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused below
+        if _is_affine(M):
+            if M.ndim == 2:
+                out = p @ M[:3, :3].T  # EQ 8: rows (a b c), (e f g), (i j k) ...
+                out += M[:3, 3]  # ... plus the last column (d, h, m)
+            else:
+                out = (M[..., :3, :3] @ p[..., None])[..., 0]
+                out += M[..., :3, 3]
+            return finite_result(out, "transform_points", M, p)
+        h = (M[..., :3] @ p[..., None])[..., 0] + M[..., 3]  # M [x y z 1]^T
+    finite_result(h, "transform_points", M, p)
     return from_homogeneous(h)  # EQ 11: divide by w
 
 
@@ -431,12 +442,14 @@ def transform_points_row(points, M_row) -> np.ndarray:
     M_row = as_matrices(M_row, "M_row", 4)
     h = to_homogeneous(points)
     try:
-        out = (h[..., None, :] @ M_row)[..., 0, :]  # EQ 7: [x y z 1] M^T
+        with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused below
+            out = (h[..., None, :] @ M_row)[..., 0, :]  # EQ 7: [x y z 1] M^T
     except ValueError:
         raise ValueError(
             f"expected points (..., 3) and M_row (..., 4, 4) whose leading shapes "
             f"broadcast, got points {h.shape[:-1] + (3,)} and M_row {M_row.shape}"
         ) from None
+    finite_result(out, "transform_points_row", M_row, h)
     return from_homogeneous(out)
 
 
@@ -457,9 +470,9 @@ def transform_vectors(M, vectors) -> np.ndarray:
     ndarray, shape (..., 3)
     """
     M, v = _points_and_matrix(M, vectors, "vectors")
-    if M.ndim == 2:
-        return v @ M[:3, :3].T
-    return (M[..., :3, :3] @ v[..., None])[..., 0]
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused below
+        out = v @ M[:3, :3].T if M.ndim == 2 else (M[..., :3, :3] @ v[..., None])[..., 0]
+    return finite_result(out, "transform_vectors", M, v)
 
 
 def interpolate_matrices(M1, M2, t) -> np.ndarray:
@@ -475,16 +488,15 @@ def interpolate_matrices(M1, M2, t) -> np.ndarray:
     M1, M2 : array_like, shape (..., n, n)
         Matrices of the same size (3×3 or 4×4); stacks broadcast.
     t : float or array_like
-        Interpolation parameter(s); ``t = 0`` gives ``M1``, ``t = 1`` gives ``M2``.
-        The shape of ``t`` leads the result.
+        Interpolation parameter(s); ``t = 0`` gives ``M1``, ``t = 1`` gives ``M2``;
+        values outside [0, 1] extrapolate along the same path (no clamping); a value so
+        large that the result overflows is refused. The shape of ``t`` leads the result.
 
     Returns
     -------
     ndarray, shape (*t.shape, ..., n, n)
     """
-    A = as_float_array(M1, "M1")
-    if A.ndim < 2 or A.shape[-1] != A.shape[-2]:
-        raise ValueError(f"expected M1 of shape (..., n, n), got {A.shape}")
+    A = as_square_matrices(M1, "M1", (3, 4))
     B = as_matrices(M2, "M2", A.shape[-1])
     t = as_angles(t, "t")
     try:
@@ -494,4 +506,6 @@ def interpolate_matrices(M1, M2, t) -> np.ndarray:
             f"expected M1 and M2 whose stacks broadcast, got {A.shape} and {B.shape}"
         ) from None
     tt = t.reshape(t.shape + (1,) * len(mats))
-    return (1.0 - tt) * A + tt * B  # FIGURE 19
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow: refused just below
+        out = (1.0 - tt) * A + tt * B  # FIGURE 19
+    return finite_result(out, "interpolate_matrices", A, B, t)

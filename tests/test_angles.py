@@ -395,3 +395,171 @@ def test_nose_direction_rejects_non_rotation():
 def test_gimbal_lock_distance_rejects_wrong_shape():
     with pytest.raises(ValueError, match=r"expected angles of shape \(\.\.\., 3\), got \(2,\)"):
         gimbal_lock_distance([0.0, 1.0])
+
+
+# ------------------------------------------ all 24 conventions (notebook 04)
+
+ALL_SEQUENCES = [s for seq in gt.AXIS_SEQUENCES for s in (seq, seq.upper())]
+
+
+def _canonical_angles(rng, seq, n):
+    """Random angles in scipy's canonical ranges for ``seq`` (middle away from lock)."""
+    a = rng.uniform(-np.pi, np.pi, (n, 3))
+    if gt.is_proper_euler(seq):
+        a[:, 1] = rng.uniform(1e-3, np.pi - 1e-3, n)
+    else:
+        a[:, 1] = rng.uniform(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3, n)
+    return a
+
+
+def test_there_are_twelve_orders_six_of_each_kind():
+    assert len(set(gt.AXIS_SEQUENCES)) == 12
+    assert sum(gt.is_proper_euler(s) for s in gt.AXIS_SEQUENCES) == 6
+    assert all(s == s.lower() for s in gt.AXIS_SEQUENCES)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_matrix_from_angles_is_scipy_from_euler(seq):
+    a = np.random.default_rng(7).uniform(-20, 20, (200, 3))
+    np.testing.assert_allclose(gt.matrix_from_angles(a, seq),
+                               Rotation.from_euler(seq, a).as_matrix(), atol=ATOL)
+
+
+def test_matrix_from_angles_agrees_with_the_named_functions():
+    a = random_angles(3)
+    np.testing.assert_allclose(gt.matrix_from_angles(a, "xyz"),
+                               fixed_angles_matrix(a[:, 0], a[:, 1], a[:, 2]), atol=ATOL)
+    np.testing.assert_allclose(gt.matrix_from_angles(a, "XYZ"),
+                               euler_angles_matrix(a[:, 0], a[:, 1], a[:, 2]), atol=ATOL)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_angles_from_matrix_is_scipy_as_euler_away_from_lock(seq):
+    rng = np.random.default_rng(11)
+    R = Rotation.from_euler(seq, _canonical_angles(rng, seq, 300)).as_matrix()
+    got = gt.angles_from_matrix(R, seq)
+    np.testing.assert_allclose(wrap(got - Rotation.from_matrix(R).as_euler(seq)), 0, atol=1e-9)
+    np.testing.assert_allclose(gt.matrix_from_angles(got, seq), R, atol=ATOL)
+    lo, hi = (0, np.pi) if gt.is_proper_euler(seq) else (-np.pi / 2, np.pi / 2)
+    assert np.all((got[:, 1] >= lo - 1e-12) & (got[:, 1] <= hi + 1e-12))
+    assert np.all(np.abs(got[:, [0, 2]]) <= np.pi + 1e-12)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_angles_from_matrix_at_lock_sets_the_first_angle_to_zero(seq):
+    rng = np.random.default_rng(5)
+    a = rng.uniform(-np.pi, np.pi, (200, 3))
+    a[:, 1] = rng.choice(gt.lock_middle_angles(seq), 200)
+    R = gt.matrix_from_angles(a, seq)
+    got, locked = gt.angles_from_matrix(R, seq, return_lock=True)
+    assert locked.all()
+    assert np.all(got[:, 0] == 0.0) and not np.signbit(got[:, 0]).any()
+    np.testing.assert_allclose(gt.matrix_from_angles(got, seq), R, atol=1e-12)
+    with pytest.warns(GimbalLockWarning, match="200 of 200"):
+        gt.angles_from_matrix(R, seq)
+
+
+def test_angles_from_matrix_matches_the_named_functions_at_and_off_lock():
+    a = random_angles(8, 300)
+    a[::3, 1], a[1::3, 1] = np.pi / 2, -np.pi / 2
+    R = fixed_angles_matrix(a[:, 0], a[:, 1], a[:, 2])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GimbalLockWarning)
+        np.testing.assert_array_equal(gt.angles_from_matrix(R, "xyz"), fixed_angles_from_matrix(R))
+        np.testing.assert_allclose(gt.angles_from_matrix(R, "XYZ"), euler_angles_from_matrix(R),
+                                   atol=1e-15)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_euler_in_one_order_is_fixed_in_the_reverse_order(seq):
+    # EQ 19 for every order, against scipy
+    a = np.random.default_rng(2).uniform(-np.pi, np.pi, (50, 3))
+    rev = gt.reversed_sequence(seq)
+    assert rev.lower() == seq.lower()[::-1] and rev.isupper() != seq.isupper()
+    assert gt.reversed_sequence(rev) == seq
+    np.testing.assert_allclose(Rotation.from_euler(rev, a[:, ::-1]).as_matrix(),
+                               gt.matrix_from_angles(a, seq), atol=ATOL)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+@pytest.mark.parametrize("frame", ["world", "body"])
+def test_angle_rate_jacobian_is_the_derivative_of_the_matrix(seq, frame):
+    # omega from finite differences: dR R^T = [w]x (world), R^T dR = [w]x (body)
+    rng = np.random.default_rng(4)
+    h = 1e-6
+    for a in rng.uniform(-np.pi, np.pi, (5, 3)):
+        J = gt.angle_rate_jacobian(a, seq, frame=frame)
+        R = gt.matrix_from_angles(a, seq)
+        for n in range(3):
+            d = np.zeros(3)
+            d[n] = h
+            dR = (gt.matrix_from_angles(a + d, seq) - gt.matrix_from_angles(a - d, seq)) / (2 * h)
+            W = dR @ R.T if frame == "world" else R.T @ dR
+            np.testing.assert_allclose(W, -W.T, atol=1e-8)
+            np.testing.assert_allclose([W[2, 1], W[0, 2], W[1, 0]], J[:, n], atol=1e-8)
+
+
+def test_angle_rate_jacobian_of_fixed_angles_has_det_cos_y():
+    a = random_angles(9, 100, middle_range=np.pi)
+    J = gt.angle_rate_jacobian(a, "xyz")
+    np.testing.assert_allclose(np.linalg.det(J), np.cos(a[:, 1]), atol=1e-12)
+    assert J.shape == (100, 3, 3)
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+def test_at_figure_21_the_x_and_z_columns_lie_on_one_axis(sign):
+    J = gt.angle_rate_jacobian([0.3, sign * np.pi / 2, -0.8], "xyz")
+    # x's axis is -sign * world z, z's axis is world z: one line (FIGURE 22)
+    np.testing.assert_allclose(J[:, 0], [0, 0, -sign], atol=1e-15)
+    np.testing.assert_allclose(J[:, 2], [0, 0, 1], atol=0)
+    assert abs(np.linalg.det(J)) < 1e-15
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_gimbal_lock_gauge_is_the_smallest_singular_value(seq):
+    rng = np.random.default_rng(6)
+    a = rng.uniform(-np.pi, np.pi, (100, 3))
+    a[:10, 1] = rng.choice(gt.lock_middle_angles(seq), 10)
+    sv = np.linalg.svd(gt.angle_rate_jacobian(a, seq), compute_uv=False)
+    gauge = gt.gimbal_lock_gauge(a, seq)
+    np.testing.assert_allclose(gauge, sv[:, -1], atol=1e-7)  # svd near 0 is only ~1e-8 exact
+    assert np.all(gauge[:10] < 1e-7) and np.all((gauge >= 0) & (gauge <= 1))
+
+
+def test_gimbal_lock_gauge_of_fixed_angles_in_closed_form():
+    y = np.linspace(-np.pi, np.pi, 181)
+    a = np.stack([np.full_like(y, 0.4), y, np.full_like(y, -1.0)], axis=-1)
+    np.testing.assert_allclose(gt.gimbal_lock_gauge(a), np.sqrt(1 - np.abs(np.sin(y))),
+                               atol=1e-12)
+    assert gt.gimbal_lock_gauge([0.0, 0.0, 0.0]) == pytest.approx(1.0)
+
+
+def test_lock_middle_angles_by_kind():
+    assert gt.lock_middle_angles("xyz") == (-np.pi / 2, np.pi / 2)
+    assert gt.lock_middle_angles("ZXZ") == (0.0, np.pi)
+
+
+@pytest.mark.parametrize("bad", ["xxy", "xyy", "xYz", "abc", "xy", "xyzx", 3, None])
+def test_bad_axis_orders_are_refused_with_the_rule(bad):
+    with pytest.raises(ValueError, match=r"expected an axis order of three letters.*got"):
+        gt.matrix_from_angles([0, 0, 0], bad)
+    with pytest.raises(ValueError, match="expected an axis order"):
+        gt.reversed_sequence(bad)
+
+
+def test_new_functions_refuse_bad_angles_and_frames():
+    with pytest.raises(ValueError, match=r"expected angles of shape \(\.\.\., 3\), got \(2,\)"):
+        gt.angle_rate_jacobian([0.0, 1.0])
+    with pytest.raises(ValueError, match="expected frame 'world' or 'body', got 'space'"):
+        gt.angle_rate_jacobian([0.0, 1.0, 2.0], frame="space")
+    with pytest.raises(ValueError, match="expected finite values in angles"):
+        gt.gimbal_lock_gauge([0.0, np.nan, 0.0])
+    with pytest.raises(ValueError, match="expected R to be a rotation matrix"):
+        gt.angles_from_matrix(np.diag([1.0, 1.0, 2.0]), "zxz")
+
+
+def test_angles_from_matrix_refuses_bad_options():
+    with pytest.raises(ValueError, match="expected atol to be a tolerance"):
+        gt.angles_from_matrix(np.eye(3), "zxz", atol=-1.0)
+    with pytest.raises(ValueError, match="expected return_lock to be True or False"):
+        gt.angles_from_matrix(np.eye(3), "xyz", return_lock="yes")

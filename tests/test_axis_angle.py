@@ -241,3 +241,26 @@ def test_interpolate_rejects_zero_axis():
 def test_interpolate_rejects_nan_k():
     with pytest.raises(ValueError, match="expected finite values in k"):
         interpolate_axis_angle([1, 0, 0], 0.0, [0, 1, 0], 1.0, [0.0, np.nan])
+
+
+# ------------------------------------------------------------ FIGURE 25: the turn between two poses
+
+@given(seeds)
+def test_axis_angle_between_is_the_relative_rotation(seed):
+    R1, R2 = Rotation.random(2, random_state=seed)
+    axis, ang = gt.axis_angle_between(R1.as_matrix(), R2.as_matrix())
+    rel = R2 * R1.inv()
+    np.testing.assert_allclose(ang, rel.magnitude(), atol=1e-9)
+    np.testing.assert_allclose(matrix_from_axis_angle(axis, ang) @ R1.as_matrix(), R2.as_matrix(),
+                               atol=1e-9)
+
+
+def test_axis_angle_between_stacks_identical_and_bad_input():
+    R = Rotation.random(5, random_state=1).as_matrix()
+    axis, ang = gt.axis_angle_between(R, R[::-1])
+    assert axis.shape == (5, 3) and ang.shape == (5,)
+    assert ang[2] == pytest.approx(0.0, abs=1e-7)  # the middle pose with itself
+    with pytest.raises(ValueError, match="rotation matrix"):
+        gt.axis_angle_between(np.eye(3), 2 * np.eye(3))
+    with pytest.raises(ValueError, match="broadcast"):
+        gt.axis_angle_between(R[:2], R[:3])

@@ -82,8 +82,8 @@ def test_book_eye_equals_coi():
         camera_frame_book([1, 2, 3], [1, 2, 3])
 
 
-def test_view_parallel_to_up_is_gimbal_lock():
-    with pytest.raises(ValueError, match="gimbal lock.*pass a different up"):
+def test_view_parallel_to_up_has_no_frame():
+    with pytest.raises(ValueError, match="frame is undefined.*pass a different up"):
         camera_frame([0, 0, 0], [0, -4, 0])
 
 

@@ -154,7 +154,7 @@ def test_zero_column_is_singular():
 
 
 def test_unknown_method():
-    with pytest.raises(ValueError, match="method 'book' or 'svd', got 'qr'"):
+    with pytest.raises(ValueError, match="method 'book', 'gram-schmidt' or 'svd', got 'qr'"):
         orthonormalize(np.eye(3), "qr")
 
 

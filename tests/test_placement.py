@@ -160,11 +160,11 @@ def test_projection_route_points_the_nose(d):
     a = align_rotations_from_projections(d)
     n = d / np.linalg.norm(d)
     np.testing.assert_allclose(a.matrix[:3, 2], n, atol=1e-9)
-    assert a.roll == 0
+    assert a.z_angle == 0
     assert -np.pi / 2 <= a.y_angle <= np.pi / 2
     # the composition is the one documented: Rx(x_angle) Ry(y_angle) Rz(roll), i.e.
     # scipy's intrinsic 'XYZ' with the same angles
-    R = Rotation.from_euler("XYZ", [a.x_angle, a.y_angle, a.roll]).as_matrix()
+    R = Rotation.from_euler("XYZ", [a.x_angle, a.y_angle, a.z_angle]).as_matrix()
     np.testing.assert_allclose(a.matrix[:3, :3], R, atol=1e-9)
     # FIGURE 11: the y-z projection, and the x-rotation (by -x_angle) that takes the
     # direction into the x-z plane (FIGURE 12)

@@ -526,3 +526,151 @@ def test_quat_rotate_check_finite_false_skips_only_the_nan_test():
     assert np.isnan(out[7]).any() and np.all(np.isfinite(np.delete(out, 7, axis=0)))
     with pytest.raises(ValueError, match=r"expected v of shape"):
         quat_rotate(q, np.ones((5000, 2)), check_finite=False)
+
+
+# --------------------------------------------------------------------------- notebook 05: S³, speed, keys
+@given(unit_quat)
+def test_stereographic_from_minus_one_is_scipys_mrp_and_inverts(q):
+    q = quat_canonical(q)  # s >= 0: scipy's as_mrp picks this sign
+    p = gt.quat_stereographic(q)
+    np.testing.assert_allclose(p, to_scipy(q).as_mrp(), atol=1e-9)
+    np.testing.assert_allclose(gt.quat_from_stereographic(p), q, atol=1e-9)
+    _, theta = quat_to_axis_angle(q)
+    assert np.linalg.norm(p) == pytest.approx(np.tan(theta / 4), abs=1e-9)  # tan(θ/4)
+
+
+@given(unit_quat)
+def test_stereographic_minus_q_is_the_inversion(q):
+    q = quat_canonical(q)
+    p = gt.quat_stereographic(q)
+    if np.linalg.norm(p) > 1e-3:
+        np.testing.assert_allclose(gt.quat_stereographic(-q), -p / (p @ p), rtol=1e-7, atol=1e-9)
+
+
+def test_stereographic_other_pole_round_trip_and_great_circles():
+    pole = quat_normalize([0.2, -0.5, 0.4, 0.7])
+    q = vstack_q(50, 3)
+    p = gt.quat_stereographic(q, pole)
+    np.testing.assert_allclose(gt.quat_from_stereographic(p, pole), q, atol=1e-9)
+    # quaternions perpendicular to the pole land on the unit sphere, angles kept
+    e1 = quat_normalize([0.5, 0.5, -0.5, 0.5])
+    e1 = quat_normalize(e1 - (e1 @ pole) * pole)
+    e2 = quat_normalize([1.0, 0, 0, 0] - (pole[0]) * pole - ([1.0, 0, 0, 0] @ e1) * e1)
+    pe = gt.quat_stereographic(np.stack([e1, e2]), pole)
+    np.testing.assert_allclose(np.linalg.norm(pe, axis=1), 1, atol=1e-9)
+    assert pe[0] @ pe[1] == pytest.approx(e1 @ e2, abs=1e-9)
+
+
+def test_stereographic_pole_raises_or_goes_to_inf():
+    with pytest.raises(ValueError, match="pole"):
+        gt.quat_stereographic([-2.0, 0, 0, 0])
+    p = gt.quat_stereographic([[-1.0, 0, 0, 0], [1.0, 0, 0, 0]], allow_pole=True)
+    assert np.all(np.isinf(p[0])) and np.all(p[1] == 0)
+    with pytest.raises(ValueError, match="non-zero quaternion"):
+        gt.quat_stereographic([0.0, 0, 0, 0])
+    with pytest.raises(ValueError, match="pole of shape"):
+        gt.quat_stereographic([1.0, 0, 0, 0], pole=np.eye(4))
+    with pytest.raises(ValueError, match="shape"):
+        gt.quat_from_stereographic([1.0, 2.0])
+
+
+@given(unit_quat, unit_quat)
+def test_angular_velocity_of_slerp_is_scipys_relative_rotvec(q1, q2):
+    t = np.linspace(0, 1, 21)
+    path = slerp(q1, q2, t)
+    t_mid, omega = gt.quat_angular_velocity(path, t)
+    np.testing.assert_allclose(t_mid, 0.5 * (t[1:] + t[:-1]))
+    rel = (to_scipy(q2) * to_scipy(q1).inv()).as_rotvec()
+    if np.linalg.norm(rel) < np.pi - 1e-6:  # at exactly 180° the two short ways tie
+        np.testing.assert_allclose(omega, np.broadcast_to(rel, omega.shape), atol=1e-7)
+    _, speed = gt.quat_angular_speed(path, t)
+    np.testing.assert_allclose(speed, quat_angle_between(q1, q2), atol=1e-7)  # constant
+
+
+def test_angular_speed_ignores_sign_flips_and_norm():
+    t = np.linspace(0, 1, 11)
+    path = slerp(vstack_q(1, 1)[0], vstack_q(1, 2)[0], t)
+    flipped = path * np.where(np.arange(11) % 2, -3.0, 0.5)[:, None]  # ±, not unit
+    np.testing.assert_allclose(gt.quat_angular_speed(flipped, t)[1], gt.quat_angular_speed(path, t)[1],
+                               atol=1e-9)
+    tiny = slerp([1.0, 0, 0, 0], quat_from_axis_angle([0, 0, 1], 1e-9), t)
+    np.testing.assert_allclose(gt.quat_angular_speed(tiny, t)[1], 1e-9, rtol=1e-6)
+
+
+def test_angular_velocity_bad_input():
+    q = vstack_q(3, 0)
+    with pytest.raises(ValueError, match="one quaternion per time"):
+        gt.quat_angular_velocity(q, [0.0, 1.0])
+    with pytest.raises(ValueError, match="strictly increasing"):
+        gt.quat_angular_velocity(q, [0.0, 1.0, 1.0])
+    with pytest.raises(ValueError, match="at least 2 times"):
+        gt.quat_angular_speed(q[:1], [0.0])
+    with pytest.raises(ValueError, match="finite"):
+        gt.quat_angular_speed(q, [0.0, np.nan, 1.0])
+    with pytest.raises(ValueError, match="non-zero quaternion"):
+        gt.quat_angular_speed(np.zeros((3, 4)), [0.0, 0.5, 1.0])
+
+
+@given(st.floats(0.01, 5.0), st.integers(0, 10**6))
+def test_nlerp_angular_speed_is_exact(theta, seed):  # up to 286°: the long way round too
+    rng = np.random.default_rng(seed)
+    axis = rng.normal(size=3)
+    q1 = quat_normalize(rng.normal(size=4))
+    q2 = quat_multiply(quat_from_axis_angle(axis, theta), q1)  # a path of angle theta
+    t = np.linspace(0, 1, 401)
+    path = nlerp(q1, q2, t, shortest=False)
+    t_mid, speed = gt.quat_angular_speed(path, t)
+    np.testing.assert_allclose(speed, gt.nlerp_angular_speed(theta, t_mid), rtol=1e-3)
+    full = gt.nlerp_angular_speed(theta, np.linspace(0, 1, 20001))
+    assert np.trapezoid(full, dx=1 / 20000) == pytest.approx(theta, rel=1e-6)
+    ratio = gt.nlerp_angular_speed(theta, 0.5) / gt.nlerp_angular_speed(theta, 0.0)
+    assert ratio == pytest.approx(1 / np.cos(theta / 4) ** 2)
+
+
+def test_nlerp_angular_speed_ratios_and_bad_angles():
+    for deg, ratio in ((90, 1.1716), (180, 2.0)):
+        th = np.radians(deg)
+        assert gt.nlerp_angular_speed(th, 0.5) / gt.nlerp_angular_speed(th, 0.0) == pytest.approx(
+            ratio, abs=1e-4)
+    for bad in (-0.1, 2 * np.pi, np.nan):
+        with pytest.raises(ValueError):
+            gt.nlerp_angular_speed(bad, 0.5)
+
+
+def test_slerp_keys_matches_scipy_and_holds_outside():
+    keys = vstack_q(4, 7)
+    times = np.array([0.0, 0.5, 2.0, 3.0])
+    t = np.linspace(-0.5, 3.5, 81)
+    got = gt.slerp_keys(keys, t, times)
+    want = from_scipy(Slerp(times, to_scipy(keys))(np.clip(t, 0, 3)))
+    assert same_rotation(got, want, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(got, axis=-1), 1)
+    assert same_rotation(gt.slerp_keys(keys, [-1.0, 9.0], times), keys[[0, -1]])
+    assert got.shape == (81, 4) and gt.slerp_keys(keys, 1.0).shape == (4,)
+
+
+def test_slerp_keys_shortest_signs_are_continuous():
+    keys = vstack_q(5, 11)
+    keys[2] *= -1  # the same rotation, the other sign
+    t = np.linspace(0, 4, 401)
+    q = gt.slerp_keys(keys, t)
+    assert np.all(np.sum(q[1:] * q[:-1], axis=-1) > 0)  # no jump between q and -q
+    _, speed = gt.quat_angular_speed(q, t)
+    seg = quat_angle_between(keys[:-1], keys[1:])
+    assert speed.max() <= seg.max() * (1 + 1e-6)  # every segment the short way
+
+
+def test_slerp_keys_bad_input():
+    keys = vstack_q(3, 0)
+    with pytest.raises(ValueError, match="K >= 2"):
+        gt.slerp_keys(keys[:1], 0.5)
+    with pytest.raises(ValueError, match="one per key"):
+        gt.slerp_keys(keys, 0.5, times=[0.0, 1.0])
+    with pytest.raises(ValueError, match="increasing"):
+        gt.slerp_keys(keys, 0.5, times=[0.0, 1.0, 1.0])
+    with pytest.raises(ValueError, match="finite"):
+        gt.slerp_keys(keys, np.nan)
+    with pytest.raises(ValueError, match="non-zero quaternion"):
+        gt.slerp_keys(np.zeros((3, 4)), 0.5)
+    with pytest.raises(ValueError, match=r"\(\.\.\., 4\)"):
+        gt.slerp_keys(np.ones((3, 3)), 0.5)

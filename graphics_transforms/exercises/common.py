@@ -21,6 +21,8 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from .._validate import as_flag, as_float_array, as_scalar, as_tolerance, real_array
+
 __all__ = [
     "Feedback",
     "check_array",
@@ -110,8 +112,8 @@ def require(feedback: Feedback) -> Feedback:
         ex.require(ex.check_ex1(M1))     # ✓ Correct, or AssertionError: <the mistake>
     """
     if not isinstance(feedback, Feedback):
-        raise TypeError(f"expected a Feedback from a checker, got {type(feedback).__name__}: "
-                        f"{feedback!r}")
+        raise ValueError(f"expected a Feedback from a checker, got {type(feedback).__name__}: "
+                         f"{feedback!r}")
     if not feedback.ok:
         raise AssertionError(feedback.message)
     return feedback
@@ -131,13 +133,11 @@ def _as_answer(answer, expected_shape: tuple[int, ...], name: str):
     """Convert an answer to a float array or explain why not (a Feedback)."""
     if answer is None:
         return Feedback(False, f"no {name} yet: the cell returned None (missing a return?)")
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
+    a, what = real_array(answer)  # refuses complex, text, bools, None inside, huge ints
+    if a is None:
         return Feedback(
             False,
-            f"expected {_describe_shape(expected_shape)} of numbers, got "
-            f"{type(answer).__name__}",
+            f"expected {_describe_shape(expected_shape)} of numbers, got {what}",
         )
     if a.shape != expected_shape:
         return Feedback(
@@ -153,6 +153,66 @@ def _as_answer(answer, expected_shape: tuple[int, ...], name: str):
     return a
 
 
+def _author_inputs(expected, atol, mistakes, name="answer"):
+    """Validate a checker's own arguments (the notebook author's, not the student's).
+
+    A mistake here is a bug in the notebook, so it raises ``ValueError`` with what
+    is wrong, instead of a ``TypeError`` deep inside numpy or a wrong verdict.
+    """
+    expected = as_float_array(expected, "`expected`")
+    atol = as_tolerance(atol, "atol")
+    if not isinstance(name, str):
+        raise ValueError(f"expected name to be a string (how to call the answer), got {name!r}")
+    if mistakes is None:
+        mistakes = {}
+    if not isinstance(mistakes, Mapping):
+        raise ValueError(
+            f"expected mistakes to be a dict of message -> wrong answer, got "
+            f"{type(mistakes).__name__}: {mistakes!r:.60}"
+        )
+    checked = {}
+    for message, wrong in mistakes.items():
+        if not isinstance(message, str):
+            raise ValueError(f"expected every key of mistakes to be a message (a string), got {message!r}")
+        w, what = real_array(wrong)
+        if w is None:
+            raise ValueError(
+                f"expected the mistake {message[:40]!r} to be numeric (the wrong answer it "
+                f"stands for), got {what}"
+            )
+        if np.all(np.isfinite(w)):  # a candidate with NaN/inf never matches a finite answer
+            checked[message] = w
+    return expected, atol, checked
+
+
+def _call_builder(build, args, what="build"):
+    """``build(*args)`` as a float array, or a ValueError saying the builder failed."""
+    if not callable(build):
+        raise ValueError(f"expected {what} to be a function (e.g. rotate_z), got {build!r:.60}")
+    shown = ", ".join(f"{a!r:.30}" for a in args)
+    try:
+        out = build(*args)
+    except Exception as exc:  # noqa: BLE001  any failure of the author's builder
+        raise ValueError(
+            f"expected {what}(*args) to make the right answer, but {what}({shown}) failed: "
+            f"{type(exc).__name__}: {exc}"
+        ) from exc
+    a, got = real_array(out)
+    if a is None:
+        raise ValueError(f"expected {what}({shown}) to return an array of numbers, got {got}")
+    return a
+
+
+def _try_builder(build, args):
+    """A candidate wrong answer, or None if it cannot be built (then it is no candidate)."""
+    try:
+        a = np.asarray(build(*args), dtype=float)
+    except Exception:  # noqa: BLE001  e.g. degrees out of a function's range
+        return None
+    return a if np.all(np.isfinite(a)) else None
+
+
+@np.errstate(over="ignore", invalid="ignore")
 def check_array(
     answer,
     expected,
@@ -186,15 +246,14 @@ def check_array(
     -------
     Feedback
     """
-    expected = np.asarray(expected, dtype=float)
+    expected, atol, mistakes = _author_inputs(expected, atol, mistakes, name)
     a = _as_answer(answer, expected.shape, name)
     if isinstance(a, Feedback):
         return a
     if np.allclose(a, expected, rtol=0, atol=atol):
         return Feedback(True, "Correct")
     candidates: list[tuple[str, np.ndarray]] = []
-    for message, wrong in (mistakes or {}).items():
-        wrong = np.asarray(wrong, dtype=float)
+    for message, wrong in mistakes.items():
         if wrong.shape == expected.shape and not np.allclose(wrong, expected, rtol=0, atol=atol):
             candidates.append((message, wrong))
     if expected.ndim >= 2 and expected.shape[-1] == expected.shape[-2]:
@@ -238,7 +297,10 @@ def common_matrix_mistakes(build: Callable[..., object], *args, reversed_build=N
     dict of str -> ndarray
         Message -> wrong answer, in the order :func:`check_array` tries them.
     """
-    right = np.asarray(build(*args), dtype=float)
+    right = _call_builder(build, args, "build")
+    if reversed_build is not None and not callable(reversed_build):
+        raise ValueError(
+            f"expected reversed_build to be a function or None, got {reversed_build!r:.60}")
     out: dict[str, np.ndarray] = {}
     if right.ndim >= 2:
         out[TRANSPOSE_MSG] = np.swapaxes(right, -1, -2)
@@ -253,19 +315,25 @@ def common_matrix_mistakes(build: Callable[..., object], *args, reversed_build=N
         def with_angles(f):
             new = list(args)
             for i in angle_idx:
-                new[i] = f(np.asarray(args[i], dtype=float))
-            return np.asarray(build(*new), dtype=float)
+                with np.errstate(over="ignore"):
+                    new[i] = f(np.asarray(args[i], dtype=float))
+            return _try_builder(build, new)
 
-        out[DEG_AS_RAD_MSG] = with_angles(np.degrees)
-        out[RAD_AS_DEG_MSG] = with_angles(np.radians)
-        out[SIGN_MSG] = with_angles(np.negative)
+        for message, f in ((DEG_AS_RAD_MSG, np.degrees), (RAD_AS_DEG_MSG, np.radians),
+                           (SIGN_MSG, np.negative)):
+            wrong = with_angles(f)
+            if wrong is not None:  # e.g. degrees beyond a function's range: no candidate
+                out[message] = wrong
     if reversed_build is not None:
-        out[REVERSED_MSG] = np.asarray(reversed_build(*args), dtype=float)
+        out[REVERSED_MSG] = _call_builder(reversed_build, args, "reversed_build")
     elif all_matrices and len(args) > 1:
-        out[REVERSED_MSG] = np.asarray(build(*args[::-1]), dtype=float)
+        wrong = _try_builder(build, args[::-1])
+        if wrong is not None:
+            out[REVERSED_MSG] = wrong
     return out
 
 
+@np.errstate(over="ignore", invalid="ignore")
 def check_quaternion(answer, expected, *, atol: float = 1e-6, mistakes=None) -> Feedback:
     """Check a quaternion ``[s, x, y, z]``, accepting ``−q`` (EQ 28: q ≡ −q).
 
@@ -285,7 +353,9 @@ def check_quaternion(answer, expected, *, atol: float = 1e-6, mistakes=None) -> 
         ``ok`` for ``q`` and for ``−q``; the latter with the note
         "q and -q are the same rotation".
     """
-    expected = np.asarray(expected, dtype=float)
+    expected, atol, mistakes = _author_inputs(expected, atol, mistakes)
+    if expected.shape != (4,):
+        raise ValueError(f"expected `expected` to be one quaternion of shape (4,), got {expected.shape}")
     a = _as_answer(answer, expected.shape, "quaternion")
     if isinstance(a, Feedback):
         return a
@@ -301,7 +371,7 @@ def check_quaternion(answer, expected, *, atol: float = 1e-6, mistakes=None) -> 
             "Correct: your quaternion is -q of the expected one, and q and -q are the "
             "same rotation (EQ 28)",
         )
-    candidates = [(m, np.asarray(q, dtype=float)) for m, q in (mistakes or {}).items()]
+    candidates = list(mistakes.items())
     n = np.linalg.norm(a)
     if n > 0 and not np.isclose(n, 1.0, atol=atol):
         if same(a / n, expected) or same(a / n, -expected):
@@ -347,8 +417,11 @@ def check_bool(answer, expected: bool, why: str = "") -> Feedback:
     -------
     Feedback
     """
+    expected = as_flag(expected, "the expected answer")  # 'no' is a truthy string
+    if not isinstance(why, str):
+        raise ValueError(f"expected why to be a string (the explanation), got {why!r:.60}")
     if not isinstance(answer, (bool, np.bool_)):
-        return Feedback(False, f"expected True or False, got {answer!r}")
+        return Feedback(False, f"expected True or False, got {answer!r:.60}")
     tail = f": {why}" if why else ""
     if bool(answer) == bool(expected):
         return Feedback(True, f"Correct{tail}")
@@ -380,9 +453,13 @@ def check_rotation(answer, build: Callable[..., object], angle: float, *,
     """
     from graphics_transforms import rotate_x, rotate_y, rotate_z
 
-    angle = float(angle)
+    angle = as_scalar(angle, "angle")
+    right = _call_builder(build, (angle,), "build")
     common = common_matrix_mistakes(build, angle)
-    mistakes: dict[str, object] = {ROTATION_SIGN_MSG: np.asarray(build(-angle), dtype=float)}
+    mistakes: dict[str, object] = {}
+    wrong_sign = _try_builder(build, (-angle,))
+    if wrong_sign is not None:
+        mistakes[ROTATION_SIGN_MSG] = wrong_sign
     for msg in (DEG_AS_RAD_MSG, RAD_AS_DEG_MSG):
         if msg in common:
             mistakes[msg] = common[msg]
@@ -395,5 +472,4 @@ def check_rotation(answer, build: Callable[..., object], angle: float, *,
                                         right_short=axes[build])
             mistakes[msg] = np.asarray(other(angle), dtype=float)
             mistakes[msg + " (and check the sign)"] = np.asarray(other(-angle), dtype=float)
-    return check_array(answer, np.asarray(build(angle), dtype=float), atol=atol,
-                       mistakes=mistakes, name=name)
+    return check_array(answer, right, atol=atol, mistakes=mistakes, name=name)

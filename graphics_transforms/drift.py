@@ -1,0 +1,1182 @@
+"""Incremental versus rebuilt rotation: the drift experiments of FIGURE 14–18.
+
+The book animates a moon that orbits a planet (FIGURE 14: the moon is first
+translated out to its start on the x axis) in three ways:
+
+- FIGURE 15, :func:`rotate_points_each_frame`: apply the small rotation ``Rdy``
+  to the moon's **points** every frame, ``P' = Rdy·P'``;
+- FIGURE 16, :func:`update_matrix_each_frame`: keep one matrix and update it
+  every frame, ``R = R·Rdy``, then ``P' = R·P``;
+- FIGURE 17, :func:`rebuild_matrix_each_frame`: build ``R`` anew every frame
+  from the **total** angle, ``R = Ry(y)``, then ``P' = R·P``.
+
+In exact arithmetic all three give the same animation. In floating point the
+first two *accumulate*: each frame rounds the result of the last, the rounding
+errors of the same ``Rdy`` repeat instead of cancelling, and the error grows in
+proportion to the frame number (about ``n·u`` for the unit roundoff ``u``: see
+:func:`unit_roundoff`). FIGURE 17 rounds once per frame and never accumulates.
+Two more updates that real code uses are here too: the first-order update
+:func:`first_order_each_frame` (``R = R + R·[ω]×·dt``, an integrator's step) and
+the quaternion update :func:`quaternion_each_frame` (``q = q·dq``, EQ 20, EQ 27;
+notebook 05). FIGURE 18's repair, re-orthonormalizing every ``k`` frames, is the
+``every=k, repair=...`` option of each (:func:`graphics_transforms.orthonormalize`).
+
+Precision
+---------
+``dtype`` is the working precision of the whole computation: ``float64``,
+``float32`` or ``float16``. Every multiply and every add is done in that type
+(numpy element-wise arithmetic, no BLAS, no fused multiply-add, so the result
+is the same on every machine). ``digits=k`` models low-precision hardware of
+another kind: every stored value (``Rdy``, each frame's matrix or points) is
+rounded to ``k`` significant decimal digits, the arithmetic in between is
+float64. A ``float16`` run that overflows stops there: :attr:`DriftRun.overflow_frame`
+says at which frame, and every later frame is NaN (never drawn).
+
+What each run returns (:class:`DriftRun`)
+-----------------------------------------
+The moon's vertices at the recorded frames, the rotation matrix the method
+holds (FIGURE 15 holds none: the points carry the error, so its matrix is the
+best-fit linear map from the start, :func:`best_fit_matrix`), and the error
+measures per recorded frame (:func:`drift_measures`): the orthogonality
+``‖RᵀR − I‖`` (Frobenius), ``det R − 1``, the relative error of the orbit radius,
+and the largest vertex error against the exact answer, computed in float64 from
+the total angle (:func:`exact_points`). :func:`closure_error` is the vertex
+error after exactly one revolution (the book's 72 steps of 5°).
+
+Frame ``n`` means "after ``n`` steps" for every method: the book's FIGURE 15
+rotates before it records, so its first recorded frame is already one step on;
+FIGURE 16 and FIGURE 17 record first. Counting the same way lets the three be
+compared frame by frame.
+
+Conventions: radians in the API, column vectors (``P' = R P``), points passed
+as ``(N, 3)`` arrays; rotation about the world y axis, as in the book.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, NamedTuple
+
+import numpy as np
+
+from ._validate import (
+    _short_repr,
+    as_choice,
+    as_float_array,
+    as_int,
+    as_scalar,
+    as_stack,
+    as_vectors,
+    broadcast_shapes,
+    finite_result,
+)
+from .orthonormal import orthonormalize
+
+__all__ = [
+    "DRIFT_METHODS",
+    "REPAIRS",
+    "DriftRun",
+    "DriftMeasures",
+    "moon_points",
+    "moon_at_start",
+    "log_frames",
+    "total_angle",
+    "exact_points",
+    "round_significant",
+    "unit_roundoff",
+    "precision_name",
+    "best_fit_matrix",
+    "drift_measures",
+    "rotate_points_each_frame",
+    "update_matrix_each_frame",
+    "rebuild_matrix_each_frame",
+    "first_order_each_frame",
+    "quaternion_each_frame",
+    "run_drift",
+    "closure_error",
+    "drifted_matrix",
+]
+
+#: The update methods :func:`run_drift` knows, name -> what it does.
+DRIFT_METHODS = {
+    "points": "FIGURE 15: rotate the points by Rdy every frame",
+    "matrix": "FIGURE 16: update the matrix, R = R·Rdy",
+    "rebuilt": "FIGURE 17: rebuild R from the total angle",
+    "first-order": "first-order update, R = R + R·[ω]×·dt",
+    "quaternion": "quaternion update, q = q·dq (EQ 20)",
+}
+#: The repairs of FIGURE 18 that ``repair=`` accepts (see :func:`orthonormalize`).
+REPAIRS = ("book", "gram-schmidt", "svd")
+
+_MAX_FRAMES = 10_000_000
+_Y = 1  # the book turns the moon about the world y axis
+
+
+# --------------------------------------------------------------------------- input checks
+
+
+def _frame_count(n, name: str = "n_frames") -> int:
+    n = as_int(n, name, 0)
+    if n > _MAX_FRAMES:
+        raise ValueError(f"expected {name} <= {_MAX_FRAMES:,} frames, got {n:,}")
+    return n
+
+
+def _step(step) -> float:
+    a = as_float_array(step, "step")
+    if a.ndim != 0:
+        raise ValueError(f"expected step to be one angle in radians (one step for the whole "
+                         f"animation: a stack of steps does not broadcast), got an array of "
+                         f"shape {a.shape}")
+    s = float(a)
+    if abs(s) > math.pi:
+        raise ValueError(f"expected a step angle in radians with |step| <= pi, got {s!r} "
+                         f"(= {math.degrees(s):.4g}°: degrees passed as radians?)")
+    return s
+
+
+def _every(every) -> int | None:
+    if every is None:
+        return None
+    return as_int(every, "every (the frames between repairs; None for never)", 1)
+
+
+def _repair(repair) -> str:
+    return as_choice(repair, "repair", REPAIRS)
+
+
+#: Points (or coordinates) beyond this size are refused: squares and products must not overflow.
+_BIG, _TINY = 1e100, 1e-100
+
+
+def _moderate(a: np.ndarray, name: str) -> np.ndarray:
+    m = float(np.abs(a).max()) if a.size else 0.0
+    if m > _BIG or (0 < m < _TINY):
+        raise ValueError(f"expected {name} of a moderate size (largest coordinate between "
+                         f"{_TINY:g} and {_BIG:g}), got one of {m:.3g}")
+    return a
+
+
+def _points(points, name: str = "points") -> np.ndarray:
+    P = as_vectors(points, name)
+    if P.ndim != 2:
+        raise ValueError(f"expected {name} of shape (N, 3): one moon (a stack of moons does "
+                         f"not broadcast here), got {P.shape}")
+    _moderate(P, name)
+    m = float(np.abs(P).max()) if P.size else 0.0
+    rank = int(np.linalg.matrix_rank(P / m)) if m > 0 and len(P) else 0
+    if len(P) < 4 or rank < 3:
+        raise ValueError(f"expected {name} that span 3D (at least 4 points, not all in one "
+                         f"plane through the origin), got {len(P)} of rank {rank}")
+    return P
+
+
+def _whole_frames(frames, name: str = "frames") -> np.ndarray:
+    """Frame numbers as int64 (any shape): whole, finite, at most 2**53 in size."""
+    if isinstance(frames, np.ndarray) and frames.dtype.kind in "iu":
+        return frames.astype(np.int64)
+    f = as_float_array(frames, name)
+    if np.any(np.abs(f) > 2.0 ** 53):
+        raise ValueError(f"expected {name} as frame numbers up to 2**53, got "
+                         f"{float(np.abs(f).max()):.3g}")
+    if np.any(f != np.round(f)):
+        raise ValueError(f"expected {name} as whole numbers, got {f[f != np.round(f)].ravel()[0]!r}")
+    return f.astype(np.int64)
+
+
+def _frames(frames, n_frames: int) -> np.ndarray:
+    if frames is None:
+        return log_frames(n_frames)
+    f = _whole_frames(frames)
+    if f.ndim > 1:
+        raise ValueError(f"expected frames as a flat list of frame numbers, got shape {f.shape}")
+    if f.size == 0:
+        raise ValueError("expected at least one frame to record, got none")
+    f = np.unique(f.ravel())
+    if f[0] < 0 or f[-1] > n_frames:
+        raise ValueError(f"expected frames between 0 and n_frames = {n_frames}, got "
+                         f"{int(f[0])} .. {int(f[-1])}")
+    return f
+
+
+def _track(track, n_points: int) -> int | None:
+    if track is None:
+        return None
+    t = as_int(track, "track (a vertex index)")
+    if not 0 <= t < n_points:
+        raise ValueError(f"expected track between 0 and {n_points - 1}, got {t}")
+    return t
+
+
+# --------------------------------------------------------------------------- precision
+
+
+class _Arithmetic:
+    """The working precision: how values are stored and how a product is rounded."""
+
+    def __init__(self, dtype="float64", digits=None):
+        dt = _float_dtype(dtype)
+        if digits is not None:
+            digits = as_int(digits, "digits (significant decimal digits kept, or None)")
+            if not 1 <= digits <= 15:
+                raise ValueError(f"expected 1 <= digits <= 15 significant digits, got {digits}")
+            if dt != np.float64:
+                raise ValueError(f"digits={digits} rounds float64 values; expected dtype "
+                                 f"float64 with it, got {dt.name}")
+        self.dtype, self.digits = dt, digits
+        self.name = f"{digits} digits" if digits is not None else dt.name
+
+    def store(self, x) -> np.ndarray:
+        """``x`` as the working precision holds it (cast, or rounded to k digits)."""
+        a = np.asarray(x, dtype=self.dtype)
+        return a if self.digits is None else _round_sig(a, self.digits)
+
+    def mul(self, A, B) -> np.ndarray:
+        """``A @ B`` over the last two axes, each multiply and add in the working precision."""
+        k = A.shape[-1]
+        C = A[..., :, 0:1] * B[..., 0:1, :]
+        for j in range(1, k):
+            C = C + A[..., :, j:j + 1] * B[..., j:j + 1, :]
+        return C if self.digits is None else _round_sig(C, self.digits)
+
+    def times(self, B):
+        """``A ↦ A @ B`` for a fixed 3×3 ``B`` (its rows taken out once: the loops' hot path)."""
+        b0, b1, b2 = B[0:1, :], B[1:2, :], B[2:3, :]
+        if self.digits is None:
+            return lambda A: A[:, 0:1] * b0 + A[:, 1:2] * b1 + A[:, 2:3] * b2
+        k = self.digits
+        return lambda A: _round_sig(A[:, 0:1] * b0 + A[:, 1:2] * b1 + A[:, 2:3] * b2, k)
+
+    def times_left(self, A):
+        """``P ↦ A @ P`` for a fixed 3×3 ``A`` and points ``P`` of shape (3, N)."""
+        a0, a1, a2 = A[:, 0:1], A[:, 1:2], A[:, 2:3]
+        if self.digits is None:
+            return lambda P: a0 * P[0:1] + a1 * P[1:2] + a2 * P[2:3]
+        k = self.digits
+        return lambda P: _round_sig(a0 * P[0:1] + a1 * P[1:2] + a2 * P[2:3], k)
+
+    def add(self, A, B) -> np.ndarray:
+        C = A + B
+        return C if self.digits is None else _round_sig(C, self.digits)
+
+    def errstate(self):
+        # an overflow (float16 beyond 65504) raises at once, so the frame is known exactly
+        return np.errstate(over="raise", invalid="raise", divide="raise", under="ignore")
+
+
+_FLOAT_NAMES = ("float16", "float32", "float64")
+
+
+def _float_dtype(dtype) -> np.dtype:
+    """float16 / float32 / float64 from its name, a numpy type or a dtype; else ValueError."""
+    if isinstance(dtype, str):
+        if dtype in _FLOAT_NAMES:
+            return np.dtype(dtype)
+    elif isinstance(dtype, np.dtype) or (isinstance(dtype, type) and issubclass(dtype, np.generic)) \
+            or dtype is float:
+        dt = np.dtype(dtype)
+        if dt.name in _FLOAT_NAMES:
+            return dt
+        raise ValueError(f"expected a floating-point dtype ('float16', 'float32' or 'float64'), "
+                         f"got {dt.name}")
+    raise ValueError(f"expected a floating-point dtype ('float16', 'float32' or 'float64'), "
+                     f"got {_short_repr(dtype)}")
+
+
+def precision_name(dtype="float64", digits=None) -> str:
+    """``"float32"``, or ``"4 digits"`` for the k-significant-digit model (no EQ: a label).
+
+    Parameters
+    ----------
+    dtype : {"float16", "float32", "float64"} or the numpy type
+    digits : int, optional
+        Significant decimal digits kept (the rounding model of :func:`round_significant`).
+    """
+    return _Arithmetic(dtype, digits).name
+
+
+def _round_sig(a: np.ndarray, digits: int) -> np.ndarray:
+    """:func:`round_significant` without the checks (the loops' hot path); finite float input."""
+    mag = np.abs(a)
+    # the decimal exponent of each entry (zeros: 0, and they stay 0); below 1e-290 the
+    # scale would overflow, so such tiny values flush to zero, as low-precision hardware does
+    e = np.maximum(np.floor(np.log10(mag, out=np.zeros_like(mag), where=mag > 0)), -290.0)
+    scale = np.power(10.0, (digits - 1) - e)
+    return np.round(a * scale) / scale
+
+
+def round_significant(x, digits: int) -> np.ndarray:
+    """``x`` rounded to ``digits`` significant decimal digits (no EQ: the k-digit precision model).
+
+    A model of low-precision hardware (a calculator that keeps 4 digits):
+    ``round_significant(0.99985, 4) == 0.9998`` (ties to even, as numpy rounds),
+    ``round_significant(0.99985, 3) == 1.0``. Zeros stay zero, values below
+    1e-290 flush to zero; any shape. ``digits`` is 1 to 15.
+    """
+    a = as_float_array(x, "x")
+    k = as_int(digits, "digits")
+    if not 1 <= k <= 15:
+        raise ValueError(f"expected 1 <= digits <= 15 significant digits, got {k}")
+    return _round_sig(np.asarray(a, dtype=np.float64), k)
+
+
+def unit_roundoff(dtype="float64", digits=None) -> float:
+    """The unit roundoff ``u`` of a working precision (no EQ: floating-point fact).
+
+    ``u`` is the largest relative error of one rounding: ``2⁻⁵³ ≈ 1.1e-16`` for
+    float64, ``2⁻²⁴ ≈ 6.0e-8`` for float32, ``2⁻¹¹ ≈ 4.9e-4`` for float16 and
+    ``0.5·10¹⁻ᵏ`` for ``k`` significant digits. The drift of FIGURE 15 and 16
+    after ``n`` frames is about ``n·u`` (each frame adds one rounding of the same
+    ``Rdy``; the same error repeats instead of averaging out).
+    """
+    ar = _Arithmetic(dtype, digits)
+    if ar.digits is not None:
+        return 0.5 * 10.0 ** (1 - ar.digits)
+    return float(np.finfo(ar.dtype).eps) / 2
+
+
+# --------------------------------------------------------------------------- the scene (FIGURE 14)
+
+
+def moon_points(radius: float = 0.4, n_lat: int = 10, n_lon: int = 16) -> np.ndarray:
+    """Vertices ``(N, 3)`` of a UV sphere about the origin: the moon in object space (FIGURE 14).
+
+    ``n_lat`` rings between the poles (poles included once each) and ``n_lon``
+    points per ring, so ``N = (n_lat - 2)·n_lon + 2``; the notebooks use the
+    pyvista moon mesh instead, with the same role. Translate it out with
+    :func:`moon_at_start`.
+    """
+    r = as_scalar(radius, "radius")
+    if not 0 < r <= _BIG:
+        raise ValueError(f"expected a radius > 0 (and at most {_BIG:g}), got {r!r}")
+    n_lat, n_lon = as_int(n_lat, "n_lat", 3), as_int(n_lon, "n_lon", 3)
+    if n_lat > 1000 or n_lon > 1000:
+        raise ValueError(f"expected n_lat and n_lon of at most 1000 (a moon, not a cloud), got "
+                         f"{n_lat} and {n_lon}")
+    th = np.linspace(0, np.pi, n_lat)[1:-1]
+    ph = np.linspace(0, 2 * np.pi, n_lon, endpoint=False)
+    T, Ph = np.meshgrid(th, ph, indexing="ij")
+    ring = np.c_[(np.sin(T) * np.cos(Ph)).ravel(), np.cos(T).ravel(), (np.sin(T) * np.sin(Ph)).ravel()]
+    return r * np.vstack([[0.0, 1.0, 0.0], ring, [0.0, -1.0, 0.0]])
+
+
+def moon_at_start(points, distance: float = 3.0) -> np.ndarray:
+    """FIGURE 14: translate the moon out along +x to its start, ``P' = T(distance, 0, 0)·P`` (EQ 9).
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+        The moon in object space (about the origin).
+    distance : float or array_like
+        The orbit radius of the moon's centre (a stack broadcasts with the
+        points' leading dimensions).
+
+    Returns
+    -------
+    ndarray, shape like ``points`` (broadcast)
+    """
+    P = as_vectors(points, "points")
+    d = as_float_array(distance, "distance")
+    broadcast_shapes(("points", P.shape[:-1]), ("distance", d.shape), tails={"points": (3,)})
+    out = P + d[..., None] * np.array([1.0, 0.0, 0.0])  # EQ 9: x' = x + tx
+    with np.errstate(over="ignore", invalid="ignore"):
+        return finite_result(out, "moon_at_start", P, d)
+
+
+def log_frames(n_frames: int, per_decade: int = 24) -> np.ndarray:
+    """Frames to record for plots on a log axis: 0–10 each, then ~``per_decade`` per decade (no EQ).
+
+    Always includes ``n_frames`` and every power of ten up to it. Sorted, unique,
+    ``int64``.
+    """
+    n = _frame_count(n_frames)
+    per_decade = as_int(per_decade, "per_decade", 1)
+    if per_decade > 1000:
+        raise ValueError(f"expected per_decade <= 1000, got {per_decade}")
+    f = [np.arange(min(n, 10) + 1)]
+    if n > 10:
+        k = np.arange(per_decade, int(np.ceil(per_decade * np.log10(n))) + 1)
+        f.append(np.round(10.0 ** (k / per_decade)).astype(np.int64))
+        f.append(10 ** np.arange(1, int(np.log10(n)) + 1))
+    f.append([n])
+    out = np.unique(np.concatenate(f).astype(np.int64))
+    return out[out <= n]
+
+
+def total_angle(frames, step) -> np.ndarray:
+    """The total angle after ``frames`` steps of ``step`` radians, exactly (FIGURE 17, no drift).
+
+    The book's FIGURE 17 keeps ``y = y + 5`` (degrees); added up in low
+    precision that sum drifts too (in float16, ``y + 1`` stops changing at
+    2048). Here the frame counter is an integer: when ``step`` divides a full
+    turn (1°, 5°, ...) the counter is wrapped once per revolution,
+    ``(frames mod q)·step``, so the angle stays exact for any frame number;
+    otherwise ``frames·step`` (one float64 rounding). Any shape.
+    """
+    f = _whole_frames(frames)
+    s = _step(step)
+    turns = 2 * math.pi / abs(s) if s != 0 else math.inf
+    if turns < 1e12:  # (a step smaller than that divides no turn we could count)
+        q = round(turns)
+        if q > 0 and abs(q * abs(s) - 2 * math.pi) <= 1e-12 * 2 * math.pi:
+            f = np.mod(f, q)
+    return f * s
+
+
+def _ry(angle) -> np.ndarray:
+    """3×3 rotation about y (EQ 13) from float64 angles, any shape."""
+    a = np.asarray(angle, dtype=np.float64)
+    c, s = np.cos(a), np.sin(a)
+    R = np.zeros(a.shape + (3, 3))
+    R[..., 0, 0], R[..., 0, 2] = c, s  # EQ 13
+    R[..., 1, 1] = 1.0
+    R[..., 2, 0], R[..., 2, 2] = -s, c
+    return R
+
+
+def _ry_scalar(angle: float) -> np.ndarray:
+    # Rdy from the math module (one libm call each: the same bits on every machine)
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def exact_points(points, step, frames) -> np.ndarray:
+    """The exact moon at ``frames``: ``Ry(total angle)·P`` in float64 (FIGURE 17 without rounding).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+        The moon at its start (FIGURE 14).
+    step : float
+        Radians per frame.
+    frames : array_like of int
+
+    Returns
+    -------
+    ndarray, shape (*frames.shape, N, 3)
+    """
+    P = as_vectors(points, "points")
+    if P.ndim != 2:
+        raise ValueError(f"expected points of shape (N, 3): one moon (a stack of moons does not "
+                         f"broadcast with the frames), got {P.shape}")
+    _moderate(P, "points")
+    R = _ry(total_angle(frames, step))
+    # the same element-wise float64 arithmetic as the methods (the same bits everywhere):
+    # FIGURE 17 in float64 *is* this computation
+    PT = np.swapaxes(P, -1, -2)
+    return np.swapaxes(_Arithmetic("float64").mul(R, PT.reshape((1,) * (R.ndim - 2) + PT.shape)),
+                       -1, -2)
+
+
+# --------------------------------------------------------------------------- measures
+
+
+def best_fit_matrix(start, points) -> np.ndarray:
+    """The linear map ``A`` that best takes ``start`` to ``points`` (least squares; FIGURE 15).
+
+    FIGURE 15 keeps no matrix: the rotated points carry the error. This is the
+    matrix they behave like, ``A = argmin ‖A·Pₛ − P‖``, so the same measures
+    (orthogonality, determinant) apply to FIGURE 15 as to FIGURE 16.
+
+    Parameters
+    ----------
+    start : array_like, shape (N, 3)
+        The points at frame 0 (they must span 3D).
+    points : array_like, shape (..., N, 3)
+        The same points later; a stack gives a stack of matrices.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    S = _points(start, "start")
+    P = _moderate(as_vectors(points, "points"), "points")
+    if P.shape[-2:] != S.shape:
+        raise ValueError(f"expected points of shape (..., {len(S)}, 3) like start, got {P.shape}")
+    # A·Sᵢ ≈ Pᵢ for every point, i.e. S·Aᵀ ≈ P: Aᵀ = pinv(S)·P
+    with np.errstate(over="ignore", invalid="ignore"):
+        A = np.swapaxes(np.linalg.pinv(S) @ P, -1, -2)
+    return finite_result(A, "best_fit_matrix", S, P)
+
+
+class DriftMeasures(NamedTuple):
+    """The error measures of a drifting animation, per frame (FIGURE 16–17; no EQ of their own).
+
+    Attributes
+    ----------
+    orthogonality : ndarray
+        ``‖RᵀR − I‖`` (Frobenius norm): 0 for a rotation.
+    determinant : ndarray
+        ``det R − 1`` (signed): 0 for a rotation, > 0 when the moon grows.
+    radius : ndarray
+        Relative error of the orbit radius of the moon's centre (the mean of
+        its vertices), ``r / r_exact − 1`` (signed).
+    vertex : ndarray
+        The largest distance of a vertex from where it should be, in scene
+        units (the moon starts 3 units out).
+    """
+
+    orthogonality: np.ndarray
+    determinant: np.ndarray
+    radius: np.ndarray
+    vertex: np.ndarray
+
+
+def drift_measures(matrices, points, exact) -> DriftMeasures:
+    """Orthogonality, determinant, radius and vertex errors of a stack of frames (FIGURE 16–18).
+
+    Parameters
+    ----------
+    matrices : array_like, shape (..., 3, 3)
+        The rotation each frame holds (FIGURE 15: :func:`best_fit_matrix`).
+    points : array_like, shape (..., N, 3)
+        The moon as computed.
+    exact : array_like, shape (..., N, 3)
+        The moon as it should be (:func:`exact_points`), same shape as ``points``.
+
+    Returns
+    -------
+    DriftMeasures
+        Arrays of the broadcast leading shape (``()`` for one frame). (Inside a
+        run, the frames after an overflow are NaN; the function itself takes
+        finite input only.)
+    """
+    R = _moderate(as_stack(matrices, (3, 3), "matrices"), "matrices")
+    P = _moderate(as_vectors(points, "points"), "points")
+    E = _moderate(as_vectors(exact, "exact"), "exact")
+    if P.ndim < 2 or E.ndim < 2 or P.shape[-2:] != E.shape[-2:]:
+        raise ValueError(f"expected points and exact of shape (..., N, 3) with the same N, got "
+                         f"{P.shape} and {E.shape}")
+    broadcast_shapes(("matrices", R.shape[:-2]), ("points", P.shape[:-2]),
+                     ("exact", E.shape[:-2]),
+                     tails={"matrices": (3, 3), "points": P.shape[-2:], "exact": E.shape[-2:]})
+    ce = E.mean(axis=-2)
+    r = np.hypot(ce[..., 0], ce[..., 2])
+    if np.any(r < _TINY):
+        raise ValueError(f"expected an exact moon whose centre is off the y axis (the orbit "
+                         f"radius is measured from it), got a centre at radius {float(r.min()):.3g}")
+    m = _measures(R, P, E)
+    for name, v in m._asdict().items():
+        finite_result(np.asarray(v), f"drift_measures ({name})", R, P, E)
+    return m
+
+
+def _measures(R, P, E) -> DriftMeasures:
+    """:func:`drift_measures` without the checks: NaN (an overflowed frame) stays NaN."""
+    R, P, E = (np.asarray(a, dtype=np.float64) for a in (R, P, E))
+    with np.errstate(invalid="ignore", over="ignore"):
+        RtR = np.swapaxes(R, -1, -2) @ R
+        ortho = np.linalg.norm(RtR - np.eye(3), axis=(-2, -1))
+        det = np.linalg.det(np.where(np.isfinite(R), R, 0.0))
+        det = np.where(np.all(np.isfinite(R), axis=(-2, -1)), det - 1.0, np.nan)
+        P, E = np.broadcast_arrays(P, E)
+        c, ce = P.mean(axis=-2), E.mean(axis=-2)
+        radius = np.hypot(c[..., 0], c[..., 2]) / np.hypot(ce[..., 0], ce[..., 2]) - 1.0
+        vertex = np.linalg.norm(P - E, axis=-1).max(axis=-1)
+    return DriftMeasures(ortho, det, radius, vertex)
+
+
+# --------------------------------------------------------------------------- results
+
+
+@dataclass(frozen=True, eq=False)
+class DriftRun:
+    """One animation of the moon by one method (FIGURE 15–17), at its recorded frames.
+
+    Attributes
+    ----------
+    method : str
+        A key of :data:`DRIFT_METHODS`.
+    precision : str
+        ``"float32"``, ``"4 digits"``, ...
+    step : float
+        Radians per frame.
+    n_frames : int
+    frames : ndarray of int, shape (F,)
+        The recorded frames (frame n = after n steps).
+    points : ndarray, shape (F, N, 3)
+        The moon's vertices as the method computed them (float64 copies; NaN
+        from the overflow on).
+    matrices : ndarray, shape (F, 3, 3)
+        The rotation the method holds (FIGURE 15: the best-fit map of the points).
+    measures : DriftMeasures
+        Each of shape (F,).
+    start : ndarray, shape (N, 3)
+        The moon at frame 0 (exact); :meth:`exact` gives the exact moon at any
+        recorded frame (float64, from the total angle; computed when asked, to
+        keep a run small).
+    overflow_frame : int or None
+        The first frame whose values overflowed (float16), else None.
+    track : ndarray or None, shape (n_frames + 1, 3)
+        The tracked vertex at **every** frame (for trails), if asked for.
+    quat_norm_error : ndarray or None, shape (F,)
+        ``|q| − 1`` for the quaternion method.
+    repairs : int
+        How many times FIGURE 18's repair ran.
+    """
+
+    method: str
+    precision: str
+    step: float
+    n_frames: int
+    frames: np.ndarray
+    points: np.ndarray
+    matrices: np.ndarray
+    measures: DriftMeasures
+    start: np.ndarray
+    overflow_frame: int | None = None
+    track: np.ndarray | None = None
+    quat_norm_error: np.ndarray | None = None
+    repairs: int = 0
+    _index: dict = field(default_factory=dict, repr=False)
+
+    def index(self, frame: int) -> int:
+        """Position of ``frame`` in :attr:`frames` (a recorded frame), else ValueError."""
+        if not self._index:
+            self._index.update({int(f): i for i, f in enumerate(self.frames)})
+        try:
+            return self._index[int(frame)]
+        except (KeyError, TypeError, ValueError):
+            raise ValueError(f"expected a recorded frame ({int(self.frames[0])} .. "
+                             f"{int(self.frames[-1])}, {len(self.frames)} of them), "
+                             f"got {frame!r}") from None
+
+    def at(self, frame: int) -> dict:
+        """Everything about one recorded frame: points, matrix, the four measures."""
+        i = self.index(frame)
+        m = {k: float(v[i]) for k, v in self.measures._asdict().items()}
+        return {"frame": int(frame), "points": self.points[i], "matrix": self.matrices[i],
+                "overflowed": self.overflowed(frame), **m}
+
+    def exact(self, i=None) -> np.ndarray:
+        """The exact moon (:func:`exact_points`) at recorded frame index ``i`` (all if None)."""
+        frames = self.frames if i is None else self.frames[i]
+        return exact_points(self.start, self.step, frames)
+
+    def overflowed(self, frame: int) -> bool:
+        """Whether ``frame`` is at or after the overflow (nothing to draw)."""
+        return self.overflow_frame is not None and int(frame) >= self.overflow_frame
+
+
+def _points_from(ar, matrices, P0) -> np.ndarray:
+    """``P' = R·P`` for each stored matrix, in the working precision: shape (F, N, 3)."""
+    R = ar.store(matrices)
+    with np.errstate(over="ignore", invalid="ignore"):
+        P = ar.mul(R, ar.store(P0.T)[None])  # (F, 3, N)
+    return np.swapaxes(P, -1, -2).astype(np.float64)
+
+
+def _finish(method, ar, step, n_frames, frames, P0, points, matrices, overflow,
+            track=None, qerr=None, repairs=0) -> DriftRun:
+    bad = ~np.all(np.isfinite(points), axis=(-2, -1))
+    if np.any(bad):  # the stored values were finite but P' = R·P overflowed
+        first = int(frames[np.argmax(bad)])
+        overflow = first if overflow is None else min(overflow, first)
+    if overflow is not None:
+        late = frames >= overflow
+        points[late] = np.nan
+        matrices[late] = np.nan
+        if qerr is not None:
+            qerr[late] = np.nan
+        if track is not None:
+            track[overflow:] = np.nan
+    measures = _measures(matrices, points, exact_points(P0, step, frames))
+    return DriftRun(method, ar.name, step, n_frames, frames, points, matrices, measures,
+                    P0, overflow, track, qerr, repairs)
+
+
+def _repaired(ar, A, repair) -> np.ndarray:
+    """FIGURE 18: the orthonormalized matrix (computed in float64), stored in the working precision."""
+    return ar.store(_orthonormalize_one(np.asarray(A, dtype=np.float64), repair))
+
+
+def _unit3(v):
+    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+def _cross3(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _orthonormalize_one(A: np.ndarray, repair: str) -> np.ndarray:
+    """:func:`orthonormalize` of one 3×3, with its default trusted axis, for the loops.
+
+    The same formulas in plain floats (a 3×3 at a time is dominated by numpy's
+    per-call cost: this is 10–20× faster; tests check it equals orthonormalize).
+    A matrix too close to singular goes to orthonormalize, which says why.
+    """
+    cols = tuple(zip(*A.tolist()))
+    norms = [math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) for c in cols]
+    cx = _cross3(cols[0], cols[1])
+    det = cx[0] * cols[2][0] + cx[1] * cols[2][1] + cx[2] * cols[2][2]
+    if min(norms) <= 1e-12 or abs(det) < 1e-9 * norms[0] * norms[1] * norms[2]:
+        return orthonormalize(A, repair)
+    if repair == "book":                      # trust z: x = unit(y × z), y = z × x
+        z = _unit3(cols[2])
+        x = _unit3(_cross3(cols[1], z))
+        y = _cross3(z, x)
+    elif repair == "gram-schmidt":            # trust x, then y, then z
+        x = _unit3(cols[0])
+        a = cols[1]
+        d = a[0] * x[0] + a[1] * x[1] + a[2] * x[2]
+        y = _unit3((a[0] - d * x[0], a[1] - d * x[1], a[2] - d * x[2]))
+        b = cols[2]
+        d1 = b[0] * x[0] + b[1] * x[1] + b[2] * x[2]
+        d2 = b[0] * y[0] + b[1] * y[1] + b[2] * y[2]
+        z = _unit3(tuple(b[i] - d1 * x[i] - d2 * y[i] for i in range(3)))
+        c = _cross3(x, y)
+        if c[0] * z[0] + c[1] * z[1] + c[2] * z[2] < 0:
+            z = (-z[0], -z[1], -z[2])
+    else:                                     # svd: the polar factor, det +1
+        U, _, Vt = np.linalg.svd(A)
+        Q = U @ Vt
+        if det < 0:  # det(U Vᵀ) has the sign of det A: flip the last singular direction
+            U[:, 2] *= -1
+            Q = U @ Vt
+        return Q
+    return np.array([x, y, z]).T
+
+
+def _trail(ar, Rs, P0, track) -> np.ndarray | None:
+    """The tracked vertex ``R·v`` at every frame, in the working precision."""
+    if track is None:
+        return None
+    v = ar.store(P0[track][:, None])  # (3, 1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return ar.mul(np.nan_to_num(Rs), v[None])[..., 0].astype(np.float64)
+
+
+def _common(points, step, n_frames, dtype, digits, frames, every, repair, track):
+    ar = _Arithmetic(dtype, digits)
+    s = _step(step)
+    n = _frame_count(n_frames)
+    P0 = _points(points)
+    return (ar, s, n, P0, _frames(frames, n), _every(every), _repair(repair),
+            _track(track, len(P0)))
+
+
+def _rnd(ar):
+    """What storing a value does on top of the arithmetic: nothing, or keep k digits."""
+    if ar.digits is None:
+        return lambda a: a
+    k = ar.digits
+    return lambda a: _round_sig(a, k)
+
+
+# A note on speed (the loops below are the hot path). Rdy turns about y, so
+# Rdy = [[c, 0, s], [0, 1, 0], [-s, 0, c]] and the general 3×3 product
+#     R·Rdy, column x:  (R_x·c + R_y·0) + R_z·(-s)
+# only adds exact zeros to the terms that involve x and z: writing
+#     X, Z = X·c + Z·(-s), X·s + Z·c        (Y stays)
+# is the same arithmetic, rounding for rounding. Stacking X and Z as the rows
+# of one (2, 3) array makes it 3 numpy operations instead of 14:
+#     XZ = XZ·c + XZ[::-1]·[[-s], [s]]
+# The same holds for Rdy·P (FIGURE 15) and for R + R·[ω]×dt.
+
+
+# --------------------------------------------------------------------------- FIGURE 15
+
+
+def rotate_points_each_frame(points, step, n_frames, *, dtype="float64", digits=None,
+                             frames=None, every=None, repair="svd", track=None,
+                             progress: Callable[[float], None] | None = None) -> DriftRun:
+    """FIGURE 15: rotate the moon's points by the incremental rotation ``Rdy`` every frame.
+
+    The book's pseudo-code, line by line::
+
+        for each point P of the moon { P' = P }            x, y, z = store(P0)  (coordinates)
+        Rdy = y-axis rotation of 5 degrees                 c, s = store(cos step, sin step)
+        repeat until (done) {                              for frame in 1..n_frames:
+          for each point P' of the moon { P' = Rdy*P' }        x, z = x·c + z·s, z·c − x·s
+          record a frame of the animation                      record(frame, P)
+        }
+
+    ``Rdy·P`` for all the points at once (y is unchanged by a turn about y).
+    Sequential: frame n needs frame n − 1; only the points of one frame are
+    vectorised. There is no matrix to repair: ``every=k`` fits the best linear
+    map to the points (:func:`best_fit_matrix`), orthonormalizes it (FIGURE 18)
+    and re-applies it to the start, ``P = Q·P0``: the points are rebuilt, not
+    nudged.
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+        The moon at its start (FIGURE 14, :func:`moon_at_start`).
+    step : float
+        The incremental angle in radians (the book: 5°).
+    n_frames : int
+        How many frames (steps) to animate, >= 0.
+    dtype : {"float64", "float32", "float16"}
+        The working precision.
+    digits : int, optional
+        Instead: keep ``digits`` significant digits (float64 arithmetic).
+    frames : array_like of int, optional
+        Frames to record (default :func:`log_frames`).
+    every : int, optional
+        Repair (FIGURE 18) every ``every`` frames; None: never.
+    repair : {"book", "gram-schmidt", "svd"}
+    track : int, optional
+        A vertex index recorded at every frame (:attr:`DriftRun.track`).
+    progress : callable, optional
+        Called with the fraction done (0..1) about 50 times.
+
+    Returns
+    -------
+    DriftRun
+    """
+    ar, s, n, P0, rec_frames, k, repair, ti = _common(points, step, n_frames, dtype, digits,
+                                                      frames, every, repair, track)
+    rnd = _rnd(ar)
+    want = {int(f): i for i, f in enumerate(rec_frames)}
+    data = np.full((len(rec_frames), 3, len(P0)), np.nan)
+    trail = None if ti is None else np.full((n + 1, 3), np.nan)
+    pinv = np.linalg.pinv(P0.T)  # (N, 3): the best-fit map of the points is A = P·pinv
+    P = ar.store(P0.T)
+    xz, y = P[[0, 2]], P[1]                       # for each point P of the moon: P' = P
+    Rdy = ar.store(_ry_scalar(s))                 # Rdy = y-axis rotation of `step`
+    c = Rdy[0, 0]
+    S = np.array([[Rdy[0, 2]], [Rdy[2, 0]]])      # x' = c·x + s·z,  z' = c·z − s·x
+
+    tx, ty, tz = [], [], []                       # the tracked vertex, every frame
+
+    def record(frame):
+        if frame in want:
+            data[want[frame]] = (xz[0], y, xz[1])
+        if trail is not None:
+            tx.append(xz[0, ti])
+            ty.append(y[ti])
+            tz.append(xz[1, ti])
+
+    record(0)
+    every_p = max(1, n // 50)
+    repairs, overflow = 0, None
+    with ar.errstate():
+        try:
+            for frame in range(1, n + 1):         # repeat until (done)
+                xz = rnd(xz * c + xz[::-1] * S)   #   for each P': P' = Rdy*P'
+                if k and frame % k == 0:          #   (FIGURE 18's repair, not in FIGURE 15)
+                    A = np.array([xz[0], y, xz[1]], dtype=np.float64) @ pinv
+                    P = ar.mul(_repaired(ar, A, repair), ar.store(P0.T))
+                    xz, y = P[[0, 2]], P[1]
+                    repairs += 1
+                record(frame)                     #   record a frame of the animation
+                if progress is not None and frame % every_p == 0:
+                    progress(frame / n)
+        except FloatingPointError:
+            overflow = frame
+    if trail is not None:
+        trail[:len(tx)] = np.array([tx, ty, tz], dtype=np.float64).T
+    pts = np.swapaxes(data, -1, -2).copy()
+    with np.errstate(invalid="ignore", over="ignore"):
+        mats = np.einsum("fin,nj->fij", np.nan_to_num(data), pinv)
+    return _finish("points", ar, s, n, rec_frames, P0, pts, mats, overflow, trail,
+                   repairs=repairs)
+
+
+# --------------------------------------------------------------------------- FIGURE 16
+
+
+def _matrix_loop(ar, n, step_xz, k, repair, progress):
+    """``R = R·B`` n times from the identity, B turning about y; every matrix kept.
+
+    ``step_xz(XZ) -> XZ`` is the product on the x and z columns, stacked as the
+    rows of a (2, 3) array (see the
+    note on speed above). Returns ``(Rs of shape (n + 1, 3, 3), repairs, overflow)``.
+    """
+    R = ar.store(np.eye(3))                       # R = identity matrix
+    XZ, Y = R.T[[0, 2]], R[:, 1]                  # its x and z columns (rows of XZ), and y
+    XZs, Ys = [XZ], [Y]                           # every frame's columns (appending is cheap)
+    every_p = max(1, n // 50)
+    repairs, overflow = 0, None
+    with ar.errstate():
+        try:
+            for frame in range(1, n + 1):
+                XZ = step_xz(XZ)
+                if k and frame % k == 0:          # FIGURE 18: repair every k frames
+                    Q = _repaired(ar, np.stack([XZ[0], Y, XZ[1]], axis=-1), repair)
+                    XZ, Y = Q.T[[0, 2]], Q[:, 1]
+                    repairs += 1
+                XZs.append(XZ)
+                Ys.append(Y)
+                if progress is not None and frame % every_p == 0:
+                    progress(frame / n)
+        except FloatingPointError:
+            overflow = frame
+    Rs = np.full((n + 1, 3, 3), np.nan, dtype=ar.dtype)
+    m = len(XZs)
+    XZa = np.array(XZs, dtype=ar.dtype)
+    Rs[:m, :, 0], Rs[:m, :, 1], Rs[:m, :, 2] = XZa[:, 0], Ys, XZa[:, 1]
+    return Rs, repairs, overflow
+
+
+def _points_overflow(ar, Rs, P0, upto: int) -> int | None:
+    """The first frame below ``upto`` whose drawn points ``R·P`` overflow, or None.
+
+    While ``R`` itself is finite, ``R·P`` can still pass the largest number of
+    the working precision, and not for ever after: as the moon turns, a
+    coordinate grows and shrinks again. Only frames whose bound
+    ``Σⱼ |Rᵢⱼ|·max|P|`` reaches that largest number can overflow (the bound
+    covers the partial sums too), so only those are computed.
+    """
+    if ar.digits is not None or upto <= 0:
+        return None
+    fmax = float(np.finfo(ar.dtype).max)
+    pmax = float(np.abs(ar.store(P0)).max())
+    with np.errstate(over="ignore", invalid="ignore"):
+        bound = np.abs(Rs[:upto].astype(np.float64)).sum(axis=-1).max(axis=-1) * pmax
+    cand = np.flatnonzero(bound >= fmax)
+    for lo in range(0, len(cand), 2048):
+        f = cand[lo:lo + 2048]
+        bad = ~np.all(np.isfinite(_points_from(ar, Rs[f], P0)), axis=(-2, -1))
+        if np.any(bad):
+            return int(f[np.argmax(bad)])
+    return None
+
+
+def _matrix_run(method, ar, s, n, P0, frames, Rs, overflow, repairs, track):
+    mats = Rs[frames].astype(np.float64)
+    pts = _points_from(ar, np.nan_to_num(Rs[frames]), P0)      # P' = R*P, recorded frames
+    first = _points_overflow(ar, Rs, P0, n + 1 if overflow is None else overflow)
+    if first is not None:
+        overflow = first if overflow is None else min(overflow, first)
+    trail = _trail(ar, Rs, P0, track)
+    return _finish(method, ar, s, n, frames, P0, pts, mats, overflow, trail, repairs=repairs)
+
+
+def update_matrix_each_frame(points, step, n_frames, *, dtype="float64", digits=None,
+                             frames=None, every=None, repair="svd", track=None,
+                             progress=None) -> DriftRun:
+    """FIGURE 16: update one rotation matrix incrementally every frame, ``R = R·Rdy``.
+
+    The book's pseudo-code, line by line::
+
+        R = identity matrix                               R = store(I)
+        Rdy = y-axis rotation of 5 degrees                c, s = store(cos step, sin step)
+        repeat until (done) {                             for frame in 1..n_frames:
+          for each point P of the moon { P' = R*P }           (P' = R·P at the recorded frames)
+          record a frame of the animation
+          R = R*Rdy                                           X, Z = X·c − Z·s, Z·c + X·s
+        }
+
+    ``R·Rdy`` changes only the x and z columns ``X``, ``Z`` of ``R`` (a turn
+    about y). Sequential in ``R`` (frame n needs frame n − 1): 10⁵ frames are
+    10⁵ small products one after another. Once every ``R`` is known,
+    ``P' = R·P`` for all recorded frames is one vectorised product.
+    ``every=k`` replaces ``R`` by ``orthonormalize(R, repair)`` every ``k``
+    frames (FIGURE 18).
+
+    Parameters and result as :func:`rotate_points_each_frame`.
+    """
+    ar, s, n, P0, rec_frames, k, repair, ti = _common(points, step, n_frames, dtype, digits,
+                                                      frames, every, repair, track)
+    rnd = _rnd(ar)
+    Rdy = ar.store(_ry_scalar(s))                 # Rdy = y-axis rotation of `step`
+    c = Rdy[0, 0]
+    S = np.array([[Rdy[2, 0]], [Rdy[0, 2]]])      # X' = X·c − Z·s,  Z' = Z·c + X·s
+
+    def times_Rdy(XZ):                            # R = R*Rdy
+        return rnd(XZ * c + XZ[::-1] * S)
+
+    Rs, repairs, overflow = _matrix_loop(ar, n, times_Rdy, k, repair, progress)
+    return _matrix_run("matrix", ar, s, n, P0, rec_frames, Rs, overflow, repairs, ti)
+
+
+def first_order_each_frame(points, step, n_frames, *, dtype="float64", digits=None,
+                           frames=None, every=None, repair="svd", track=None,
+                           progress=None) -> DriftRun:
+    """The first-order update ``R = R + R·[ω]×·dt`` of simulation code (FIGURE 16's cousin; no EQ).
+
+    A rigid-body integrator turns its orientation with the angular velocity
+    ``ω`` (here ``step`` per frame about y) by Euler's method: ``Ṙ = R·[ω]×``,
+    so ``R ← R + R·[ω]×·dt``, where ``[ω]×`` is the cross-product matrix
+    ``[[0, 0, s], [0, 0, 0], [-s, 0, 0]]`` for ``ω·dt = (0, s, 0)``. That is
+    ``R·(I + [ω]×dt)``, the first two terms of ``Ry(step)``: ``cos`` is replaced
+    by 1, so every step stretches by ``√(1 + step²)``, even in exact arithmetic
+    (at 1°: ×1.056 per revolution). Repairing every ``k`` frames (FIGURE 18)
+    removes the stretch; the angle it lost (about ``step³/3`` per frame) stays lost.
+
+    Parameters and result as :func:`rotate_points_each_frame`.
+    """
+    ar, s, n, P0, rec_frames, k, repair, ti = _common(points, step, n_frames, dtype, digits,
+                                                      frames, every, repair, track)
+    rnd = _rnd(ar)
+    W = ar.store([[0.0, 0.0, s], [0.0, 0.0, 0.0], [-s, 0.0, 0.0]])  # [ω]×·dt about y
+    S = np.array([[W[2, 0]], [W[0, 2]]])          # R·W: x column Z·(−s), z column X·s
+
+    def plus_R_W(XZ):                             # R = R + R*[ω]×dt
+        return rnd(XZ + rnd(XZ[::-1] * S))
+
+    Rs, repairs, overflow = _matrix_loop(ar, n, plus_R_W, k, repair, progress)
+    return _matrix_run("first-order", ar, s, n, P0, rec_frames, Rs, overflow, repairs, ti)
+
+
+# --------------------------------------------------------------------------- FIGURE 17
+
+
+def rebuild_matrix_each_frame(points, step, n_frames, *, dtype="float64", digits=None,
+                              frames=None, every=None, repair="svd", track=None,
+                              progress=None) -> DriftRun:
+    """FIGURE 17: build the rotation matrix anew every frame from the total angle.
+
+    The book's pseudo-code, line by line::
+
+        y = 0                                             y = total_angle(frame, step)
+        repeat until (done) {                             for every frame at once:
+          R = y-axis rotation matrix of 'y' degrees           R = store(Ry(y))
+          for each point P of the moon { P' = R*P }           P' = R·P
+          record a frame of the animation
+          y = y+5
+        }
+
+    Nothing accumulates: each frame rounds ``Ry(y)`` and ``R·P`` once, so the
+    error stays at a few ``u`` forever, and no frame needs the one before: all
+    frames are computed at once (vectorised). The book's ``y = y + 5`` would
+    itself accumulate in low precision; :func:`total_angle` keeps it exact.
+    ``every`` and ``repair`` are accepted and ignored (there is nothing to
+    repair); ``progress`` is called once at the end.
+
+    Parameters and result as :func:`rotate_points_each_frame`.
+    """
+    ar, s, n, P0, rec_frames, k, repair, ti = _common(points, step, n_frames, dtype, digits,
+                                                      frames, every, repair, track)
+    with np.errstate(over="ignore", invalid="ignore"):
+        R = ar.store(_ry(total_angle(rec_frames, s)))   # R = y-axis rotation of y
+        pts = _points_from(ar, R, P0)                   # P' = R*P
+        trail = None
+        if ti is not None:
+            Rall = ar.store(_ry(total_angle(np.arange(n + 1), s)))
+            trail = _trail(ar, Rall, P0, ti)
+    if progress is not None:
+        progress(1.0)
+    return _finish("rebuilt", ar, s, n, rec_frames, P0, pts, R.astype(np.float64), None, trail)
+
+
+# --------------------------------------------------------------------------- quaternion
+
+
+def _quat_matrix(q) -> np.ndarray:
+    """The usual unit-quaternion formula (it assumes |q| = 1: a drifted q gives a drifted R)."""
+    s, x, y, z = (q[..., i] for i in range(4))
+    R = np.empty(q.shape[:-1] + (3, 3))
+    R[..., 0, 0], R[..., 0, 1], R[..., 0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - s * z), 2 * (x * z + s * y)
+    R[..., 1, 0], R[..., 1, 1], R[..., 1, 2] = 2 * (x * y + s * z), 1 - 2 * (x * x + z * z), 2 * (y * z - s * x)
+    R[..., 2, 0], R[..., 2, 1], R[..., 2, 2] = 2 * (x * z - s * y), 2 * (y * z + s * x), 1 - 2 * (x * x + y * y)
+    return R
+
+
+def quaternion_each_frame(points, step, n_frames, *, dtype="float64", digits=None,
+                          frames=None, every=None, repair="svd", track=None,
+                          progress=None) -> DriftRun:
+    """The quaternion version of FIGURE 16: ``q = q·dq`` every frame (EQ 20, EQ 27; notebook 05).
+
+    ``dq = [cos(step/2), sin(step/2)·(0, 1, 0)]`` (EQ 27) and the product is
+    EQ 20, ``[s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁×v₂]``, in the working precision.
+    The points are drawn with the usual matrix of a unit quaternion, which
+    assumes ``|q| = 1``: when ``|q|`` drifts, so does that matrix. The repair is
+    one division, ``q = q/|q|`` (EQ 23), every ``every`` frames (whatever
+    ``repair`` says: a quaternion has nothing else to fix).
+    :attr:`DriftRun.quat_norm_error` is ``|q| − 1``.
+
+    Parameters and result as :func:`rotate_points_each_frame`.
+    """
+    ar, s, n, P0, rec_frames, k, repair, ti = _common(points, step, n_frames, dtype, digits,
+                                                      frames, every, repair, track)
+    dq = ar.store([math.cos(s / 2), 0.0, math.sin(s / 2), 0.0])   # EQ 27 about y
+    c, sn = dq[0], dq[2]
+    # EQ 20 with dq = [c, (0, s, 0)]: the zeros drop out and the product is two plane turns,
+    #   [s', y'] = [c·s1 − s·y1, c·y1 + s·s1],  [x', z'] = [c·x1 − s·z1, c·z1 + s·x1]
+    # (the same roundings as the full formula). V holds q as [[s, y], [x, z]].
+    S = np.array([[-sn, sn], [-sn, sn]], dtype=ar.dtype)
+    V = ar.store([[1.0, 0.0], [0.0, 0.0]])
+    Vs = [V]
+    every_p = max(1, n // 50)
+    repairs, overflow = 0, None
+    rnd = _rnd(ar)
+    with ar.errstate():
+        try:
+            for frame in range(1, n + 1):
+                V = rnd(V * c + V[:, ::-1] * S)                          # q = q·dq (EQ 20)
+                if k and frame % k == 0:                                 # EQ 23: q = q / |q|
+                    V = ar.store(V / np.sqrt(((V[0, 0] * V[0, 0] + V[0, 1] * V[0, 1])
+                                              + V[1, 0] * V[1, 0]) + V[1, 1] * V[1, 1]))
+                    repairs += 1
+                Vs.append(V)
+                if progress is not None and frame % every_p == 0:
+                    progress(frame / n)
+        except FloatingPointError:
+            overflow = frame
+    Q = np.full((n + 1, 4), np.nan, dtype=ar.dtype)
+    VV = np.array(Vs, dtype=ar.dtype)                                    # (m, 2, 2): s, y, x, z
+    Q[:len(VV)] = VV[:, [0, 1, 0, 1], [0, 0, 1, 1]]                       # -> [s, x, y, z]
+    Qf = np.nan_to_num(Q.astype(np.float64))
+    Rs = ar.store(_quat_matrix(Qf))
+    with np.errstate(invalid="ignore"):
+        qerr = np.linalg.norm(Q[rec_frames].astype(np.float64), axis=-1) - 1.0
+    run = _matrix_run("quaternion", ar, s, n, P0, rec_frames, Rs, overflow, repairs, ti)
+    return DriftRun(run.method, run.precision, run.step, run.n_frames, run.frames, run.points,
+                    run.matrices, run.measures, run.start, run.overflow_frame, run.track,
+                    np.where(rec_frames >= (overflow if overflow is not None else n + 1),
+                             np.nan, qerr), run.repairs)
+
+
+# --------------------------------------------------------------------------- all of them
+
+_RUNNERS = {
+    "points": rotate_points_each_frame,
+    "matrix": update_matrix_each_frame,
+    "rebuilt": rebuild_matrix_each_frame,
+    "first-order": first_order_each_frame,
+    "quaternion": quaternion_each_frame,
+}
+
+
+def run_drift(method: str, points, step, n_frames, **options) -> DriftRun:
+    """Animate the moon with one of :data:`DRIFT_METHODS` (FIGURE 15, 16, 17, or the two cousins).
+
+    ``run_drift("matrix", P, np.radians(1), 10**5, dtype="float32")`` is
+    :func:`update_matrix_each_frame` with those arguments; ``options`` are the
+    keywords every method takes (``dtype``, ``digits``, ``frames``, ``every``,
+    ``repair``, ``track``, ``progress``).
+    """
+    method = as_choice(method, "method", tuple(_RUNNERS))
+    return _RUNNERS[method](points, step, n_frames, **options)
+
+
+def closure_error(method: str = "matrix", points=None, step=math.radians(5.0), *,
+                  dtype="float64", digits=None) -> float:
+    """How far the moon is from its start after exactly one revolution (FIGURE 15–17).
+
+    The book's 5° steps make one revolution in 72 frames; after them every
+    vertex should be back where it started. Returns the largest vertex error
+    (scene units) at frame ``round(2π/step)``; ``step`` must divide a full turn.
+    ``points`` default to :func:`moon_points` at :func:`moon_at_start`.
+    """
+    method = as_choice(method, "method", tuple(_RUNNERS))
+    s = _step(step)
+    q = round(2 * math.pi / abs(s)) if abs(s) > 2 * math.pi / _MAX_FRAMES else 0
+    if q == 0 or abs(q * abs(s) - 2 * math.pi) > 1e-9:
+        raise ValueError(f"expected a step that divides a full turn (360°/q), got "
+                         f"{math.degrees(s):.6g}°")
+    P = moon_at_start(moon_points()) if points is None else points
+    run = run_drift(method, P, s, q, dtype=dtype, digits=digits, frames=[0, q])
+    return float(run.measures.vertex[-1])
+
+
+def drifted_matrix(eps: float, seed: int = 3) -> np.ndarray:
+    """A rotation that has drifted: ``R₀ (I + ε E)``, for FIGURE 18's repairs to work on.
+
+    ``R₀`` is a fixed general rotation (no axis lines up with the world's) and
+    ``E`` a fixed random matrix (seeded) of Frobenius norm 1: a stretch, a
+    shear and a small turn mixed, as round-off leaves them. ``eps = 0`` gives
+    the rotation ``R₀``; an array of ``eps`` gives a stack, shape ``(*eps.shape, 3, 3)``.
+    """
+    e = _moderate(as_float_array(eps, "eps"), "eps")
+    rng = np.random.default_rng(as_int(seed, "seed", 0))
+    E = rng.normal(size=(3, 3))
+    E /= np.linalg.norm(E)
+    axis = np.array([1.0, 2.0, 0.5]) / np.linalg.norm([1.0, 2.0, 0.5])
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R0 = np.eye(3) + math.sin(0.9) * K + (1 - math.cos(0.9)) * K @ K  # Rodrigues, 0.9 rad
+    return R0 @ (np.eye(3) + e[..., None, None] * E)  # a stack of eps gives a stack
