@@ -8,11 +8,11 @@ PORT   ?= 8888
 # JupyterLab refuses to run as root unless told (containers, CI machines).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 
-.PHONY: lab test test-fast bench student clean
+.PHONY: lab test test-fast bench course student clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[notebook,test]'
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[notebook,test,classroom]'
 	touch $(STAMP)
 
 ## make lab: open the notebooks in JupyterLab (localhost only, with its token)
@@ -24,18 +24,30 @@ lab: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
-## make test-fast: unit tests only (no notebooks, no browser)
+## make test-fast: unit tests only (no notebooks, no browser, no nbgrader cycle)
 test-fast: $(STAMP)
-	$(PY) -m pytest tests -m "not browser"
+	$(PY) -m pytest tests -m "not browser and not classroom"
 
 ## make bench: the side-by-side benchmarks (by hand, not part of the tests)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_core.py
 	$(PY) benchmarks/bench_views.py
+	$(PY) benchmarks/bench_gimbal.py
+	$(PY) benchmarks/bench_slerp.py
+	$(PY) benchmarks/bench_drift.py
 
-## make student: student copies of the notebooks (solutions stubbed out) in student/
-student:
-	$(PYTHON) tools/make_student_copies.py
+## make course COURSE=~/my-course: an nbgrader course folder, one assignment per notebook
+## (nbgrader_config.py, source/<notebook>/<notebook>.ipynb). A source notebook you edited is
+## kept unless UPDATE=1; the default course/ (generated, not in git) always follows notebooks/.
+COURSE ?= course
+UPDATE ?= $(if $(filter course,$(COURSE)),1)
+course: $(STAMP)
+	$(PY) tools/make_course.py '$(COURSE)' $(if $(UPDATE),--update)
+
+## make student [COURSE=...]: the student release, made by nbgrader generate_assignment,
+## in $(COURSE)/release/<notebook>/<notebook>.ipynb (solutions and every output removed)
+student: $(STAMP)
+	$(PY) tools/make_course.py '$(COURSE)' $(if $(UPDATE),--update) --release
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -21,6 +21,7 @@ dependencies:
   - scipy>=1.11
   - nbval>=0.11
   - pyyaml>=6
+  - nbgrader>=0.9.5
   - pip:
       - pyvista[jupyter]>=0.44
       - playwright>=1.45

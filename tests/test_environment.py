@@ -66,3 +66,13 @@ def test_environment_installs_the_package_itself():
     env = yaml.safe_load((ROOT / "environment.yml").read_text())
     pip_section = next(d["pip"] for d in env["dependencies"] if isinstance(d, dict))
     assert "-e ." in pip_section
+
+
+def test_make_installs_every_extra():
+    """`make test` needs them all (the classroom extra: tests/test_classroom.py runs nbgrader)."""
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    install = [ln for ln in (ROOT / "Makefile").read_text().splitlines() if "pip install" in ln]
+    assert install, "no pip install line in the Makefile"
+    m = re.search(r"-e\s+'?\.\[([\w,-]+)\]", install[0])
+    assert m, install[0]
+    assert set(m.group(1).split(",")) == set(data["project"]["optional-dependencies"]), install[0]

@@ -25,9 +25,10 @@ raises, never by what it displays, so it must ``assert``)::
 
     feedback = ex.check_ex1(M1)          # the expected values live in the checker
     assert feedback, feedback.message    # wrong -> AssertionError with the diagnosis
-    feedback                             # right -> shows "✓ Correct"
+    display(feedback)                    # right -> shows "✓ Correct"
 
-:func:`require` is the same in one call.
+(``display``, not a bare ``feedback``: nbgrader reads the value of a cell's last
+expression as a partial-credit score.) :func:`require` raises the same way in one call.
 """
 
 from __future__ import annotations

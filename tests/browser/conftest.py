@@ -80,6 +80,12 @@ def lab(request, chromium, tmp_path_factory):
         server.stop()
 
 
+@pytest.fixture(scope="session")
+def released(tmp_path_factory):
+    """``({notebook: path of its student release}, log)``, made once by nbgrader."""
+    return gb.make_release(tmp_path_factory.mktemp("release"))
+
+
 @pytest.fixture
 def lab_page(lab, chromium):
     """A fresh browser context + page for one notebook, with request routing installed."""

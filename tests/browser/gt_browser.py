@@ -251,6 +251,29 @@ def copy_notebooks(dest: Path, extra: list[Path] | None = None) -> Path:
     return dest
 
 
+def make_release(base: Path) -> tuple[dict[str, Path], str]:
+    """Student releases of every notebook, made by nbgrader as an instructor makes them.
+
+    Runs ``tools/make_course.py <base>/course --release`` (which calls ``nbgrader
+    generate_assignment``) over :func:`notebooks_dir` and returns ``({notebook file name:
+    release path}, log)``; a notebook nbgrader could not release is missing from the dict
+    (the log says why).
+    """
+    course = Path(base) / "course"
+    proc = subprocess.run(
+        [python_exe(), str(REPO / "tools" / "make_course.py"), str(course),
+         "--notebooks", str(notebooks_dir()), "--release"],
+        capture_output=True, text=True, timeout=600, check=False,
+        env={k: v for k, v in os.environ.items() if k not in _STRIP_ENV},
+    )
+    found = {}
+    for nb in notebook_paths():
+        path = course / "release" / nb.stem / nb.name
+        if path.exists():
+            found[nb.name] = path
+    return found, proc.stdout + proc.stderr
+
+
 # -- the harness' own demo notebook --------------------------------------------------------
 _DEMO_CELLS = [
     "# Browser-test demo: a cone turned by a slider",
@@ -579,6 +602,49 @@ JS_PROBE_RESULT = """
           after: h.getAttribute('aria-valuenow')};
 }
 """ % HANDLE_SELECTOR
+
+# Run All in a student release stops at the first unanswered exercise: done when run-all
+# resolved, the kernel is idle and no prompt shows [*] (errors do not end the wait here).
+JS_RUN_SETTLED = """
+() => {
+  const g = window.__gt, s = g.panel.sessionContext, k = s.session && s.session.kernel;
+  if (!g.runDone || !k || k.status !== 'idle') return false;
+  return ![...g.panel.node.querySelectorAll('.jp-InputPrompt')].some(e => e.textContent.includes('*'));
+}
+"""
+
+# Per cell: type, execution count, nbgrader role, error outputs.
+JS_CELLS = """
+() => window.__gt.panel.content.widgets.map((cell, i) => {
+  const m = cell.model;
+  const nbg = (m.getMetadata && m.getMetadata('nbgrader')) || {};
+  const outs = m.type === 'code' ? m.outputs.toJSON() : [];
+  return {i, type: m.type, count: m.type === 'code' ? m.executionCount : null,
+          empty: !m.sharedModel.getSource().trim(), solution: !!nbg.solution, grade: !!nbg.grade,
+          errors: outs.filter(o => o.output_type === 'error').map(o => o.ename + ': ' + o.evalue)};
+})
+"""
+
+# What the page reports, per cell, leaving out the cells in ``skip`` (a release's unanswered
+# exercises): the kernel's iopub errors (cell null), rendered tracebacks on stderr, the views'
+# status-line warnings, "Error displaying widget".
+JS_PROBLEMS_EXCEPT = """
+(skip) => {
+  const g = window.__gt, out = g.errors.map(text => ({cell: null, text}));
+  g.panel.content.widgets.forEach((cell, i) => {
+    if (skip.includes(i)) return;
+    cell.node.querySelectorAll('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')
+      .forEach(e => { if (e.textContent.includes('Traceback'))
+        out.push({cell: i, text: 'DOM stderr: ' + e.textContent.slice(0, 400)}); });
+    cell.node.querySelectorAll('.gt-status').forEach(e => { if (e.textContent.includes('\u26a0'))
+        out.push({cell: i, text: 'status line: ' + e.textContent.slice(0, 200)}); });
+    cell.node.querySelectorAll('.jp-OutputArea-output').forEach(e => {
+      if (e.textContent.includes('Error displaying widget'))
+        out.push({cell: i, text: 'DOM: ' + e.textContent.slice(0, 200)}); });
+  });
+  return out;
+}
+"""
 
 JS_SHUTDOWN = """
 async () => {
