@@ -181,3 +181,207 @@ def test_check_rotation_names_each_slip():
     assert "about world x, not about world y" in check_rotation(rotate_x(a), rotate_y, a).message
     assert "shape (3, 3)" in check_rotation(np.eye(3), rotate_y, a, name="M_ex").message
     assert "no M_ex yet" in check_rotation(None, rotate_y, a, name="M_ex").message
+
+
+# --- notebook 00's checkers (exercises.start_here) ------------------------------
+
+def test_start_here_checkers_name_each_slip():
+    from graphics_transforms.exercises import start_here as ex00
+
+    right = rotate_y(np.radians(-90))
+    assert ex00.check_ex1_matrix(right) and ex00.check_ex1_wing(right[:3, 0])
+    assert "wrong way" in ex00.check_ex1_matrix(rotate_y(np.radians(90))).message
+    assert "degrees passed as radians" in ex00.check_ex1_matrix(rotate_y(-90)).message
+    assert "about world x" in ex00.check_ex1_matrix(rotate_x(np.radians(-90))).message
+    assert "first row" in ex00.check_ex1_wing(right[0, :3]).message
+    assert "the nose (+z)" in ex00.check_ex1_wing(right[:3, 2]).message
+    assert "the fin (+y)" in ex00.check_ex1_wing(right[:3, 1]).message
+    assert "drop the fourth entry" in ex00.check_ex1_wing([0, 0, 1, 0]).message
+    for garbage in (None, "wing", [1, 2], np.eye(3)):
+        fb = ex00.check_ex1_wing(garbage)
+        assert not fb and fb.message.startswith(("no wing_ex", "expected")), fb.message
+
+
+# --- notebook 01's checkers (exercises.spaces) ----------------------------------
+
+def test_spaces_exercise_checkers_hold_the_notebooks_data():
+    import graphics_transforms as gt
+    from graphics_transforms.exercises import spaces as ex01
+
+    u, v, w = gt.camera_frame(ex01.EX1_EYE, ex01.EX1_COI)
+    assert ex01.check_ex1((u, v, w))
+    assert "columns of your array" in ex01.check_ex1(np.column_stack([u, v, w])).message
+    assert "row vectors" not in ex01.check_ex1(np.column_stack([u, v, w])).message
+    assert "points down" in ex01.check_ex1((u, -v, w)).message
+    c = ex01.CAMERA
+    V = gt.view_matrix(c["eye"], c["coi"])
+    P = gt.perspective_matrix(c["fov"], c["size"][0] / c["size"][1], c["near"], c["far"])
+    clip = P @ np.append(gt.transform_points(V, ex01.EX2_POINT), 1.0)
+    ndc = clip[:3] / clip[3]
+    pixel = np.array([(ndc[0] + 1) / 2 * c["size"][0], (1 - ndc[1]) / 2 * c["size"][1]])
+    assert ex01.check_ex2_ndc(ndc) and ex01.check_ex2_pixel(pixel)
+    assert "no perspective divide" in ex01.check_ex2_ndc(clip[:3]).message
+    assert "divided by z" in ex01.check_ex2_ndc(clip[:3] / clip[2]).message
+    assert "NDC is a 3-vector" in ex01.check_ex2_ndc(np.append(ndc, 1.0)).message
+    assert "eye-space" in ex01.check_ex2_ndc(gt.transform_points(V, ex01.EX2_POINT)).message
+    assert "upwards" in ex01.check_ex2_pixel([pixel[0], c["size"][1] - pixel[1]]).message
+    M = gt.translate(1, 0, -2) @ gt.rotate_y(np.radians(40)) @ gt.scale(1, 1, 2)
+    d = np.linalg.inv(M)[:3, :3] @ ex01.EX3_DIRECTION
+    assert ex01.check_ex3(d / np.linalg.norm(d))
+    assert "not unit length" in ex01.check_ex3(d).message
+    for garbage in (None, "u v w", [1, 2]):
+        for check in (ex01.check_ex1, ex01.check_ex2_ndc, ex01.check_ex2_pixel, ex01.check_ex3):
+            assert not check(garbage)
+
+
+# --- notebook 02's checkers (exercises.homogeneous) -----------------------------
+
+def _ry_by_hand(theta):
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def test_composition_names_every_wrong_order():
+    import itertools
+
+    import graphics_transforms as gt
+    from graphics_transforms.exercises import homogeneous as ex02
+
+    S, R, T = gt.scale(2, 1, 1), gt.rotate_y(np.radians(30)), gt.translate(1, 0, -2)
+    named = {}
+    for perm in itertools.permutations("TRS"):
+        M = {"T": T, "R": R, "S": S}
+        fb = ex02.check_ex1(M[perm[0]] @ M[perm[1]] @ M[perm[2]])
+        named["·".join(perm)] = fb
+    assert named["T·R·S"]
+    for order, fb in named.items():
+        if order != "T·R·S":
+            assert not fb and order in fb.message, (order, fb.message)
+    assert "T·S·R or S·T·R" not in named["T·S·R"].message  # the message names one order only
+    assert "row vectors" in ex02.check_ex1((T @ R @ S).T).message
+    assert "missing" in ex02.check_ex1(R @ S).message
+
+
+def test_rotation_builder_names_each_slip_and_hidden_angles_catch_tuning():
+    import graphics_transforms as gt
+    from graphics_transforms.exercises import homogeneous as ex02
+
+    assert ex02.check_ex2(_ry_by_hand) and ex02.check_ex2(_ry_by_hand, hidden=True)
+    assert not set(ex02.EX2_ANGLES) & set(ex02.EX2_HIDDEN_ANGLES)
+    cases = {
+        "wrong corners": lambda t: _ry_by_hand(-t),
+        "EQ 12": gt.rotate_x,
+        "EQ 14": gt.rotate_z,
+        "already in radians": lambda t: _ry_by_hand(np.radians(t)),
+        "cos and sin are swapped": lambda t: _ry_by_hand(np.pi / 2 - t),
+        "a 3x3": lambda t: _ry_by_hand(t)[:3, :3],
+        "raised ZeroDivisionError": lambda t: 1 / 0,
+        "returned None": lambda t: None,
+        "not answered yet": lambda t: (_ for _ in ()).throw(NotImplementedError()),
+    }
+    for words, func in cases.items():
+        fb = ex02.check_ex2(func)
+        assert not fb and words in fb.message, (words, fb.message)
+    assert "expected a function" in ex02.check_ex2(np.eye(4)).message
+    tuned = {t: _ry_by_hand(t) for t in ex02.EX2_ANGLES}
+    assert ex02.check_ex2(lambda t: tuned.get(t, np.eye(4)))              # fools the visible check
+    assert not ex02.check_ex2(lambda t: tuned.get(t, np.eye(4)), hidden=True)  # not the hidden one
+
+
+def test_pivot_rotation_names_each_slip():
+    import graphics_transforms as gt
+    from graphics_transforms.exercises import homogeneous as ex02
+
+    p = np.array(ex02.EX3["pivot"])
+    R = gt.rotate_y(np.radians(90))
+    assert ex02.check_ex3(gt.translate(p) @ R @ gt.translate(-p))
+    cases = {
+        "swapped": gt.translate(-p) @ R @ gt.translate(p),
+        "about the world origin": R,
+        "move back T(p) is missing": R @ gt.translate(-p),
+        "move to the origin T(-p) is missing": gt.translate(p) @ R,
+        "degrees": gt.translate(p) @ gt.rotate_y(90) @ gt.translate(-p),
+        "wrong way": gt.translate(p) @ gt.rotate_y(np.radians(-90)) @ gt.translate(-p),
+    }
+    for words, M in cases.items():
+        fb = ex02.check_ex3(M)
+        assert not fb and words in fb.message, (words, fb.message)
+    assert "4x4" in ex02.check_ex3(np.eye(3)).message
+
+
+def test_pose_rigid_checkers_and_hidden_rigid_cases():
+    import graphics_transforms as gt
+    from graphics_transforms.exercises import homogeneous as ex02
+
+    e = ex02.EX4
+    right = gt.frame_from_direction(np.subtract(e["target"], e["position"]), e["up_hint"],
+                                    e["position"])
+    rows = right.copy()
+    rows[:3, :3] = right[:3, :3].T
+    assert ex02.check_ex4(right) and "rows, not columns" in ex02.check_ex4(rows).message
+    assert ex02.check_ex5a(False) and not ex02.check_ex5a(True) and not ex02.check_ex5a("no")
+    assert ex02.check_ex5b(gt.is_rigid_motion) and ex02.check_ex5b(gt.is_rigid_motion, hidden=True)
+    def tuned(M):  # answers from a lookup of the visible cases, True for anything else
+        for desc, V, rigid in ex02.RIGID_CASES:
+            if np.array_equal(M, V):
+                return rigid
+        return True
+
+    assert ex02.check_ex5b(tuned) and not ex02.check_ex5b(tuned, hidden=True)
+    assert len(ex02.HIDDEN_RIGID_CASES) >= 6
+    for desc, M, rigid in ex02.HIDDEN_RIGID_CASES:
+        assert bool(gt.is_rigid_motion(M)) == rigid, desc
+    assert "not answered yet" in ex02.check_ex5b(
+        lambda M: (_ for _ in ()).throw(NotImplementedError())).message
+    assert "expected a function" in ex02.check_ex5b(None).message
+
+
+JUNK = [None, "abc", "1.5", 10**400, 1j * np.eye(4), np.ones((4, 4), bool), [[1, 2], [3]],
+        {"a": 1}, len, np.full((4, 4), np.nan), np.full((4, 4), np.inf), np.eye(3),
+        np.array([None] * 16).reshape(4, 4), 1e308 * np.ones((4, 4)), np.zeros(3),
+        1e308 * np.ones(3), np.full(3, np.nan), True, 1e308 * np.ones((3, 3))]
+BAD_FUNCTIONS = [lambda t: "x", lambda t: np.full((4, 4), np.nan), lambda: 1, lambda a, b: 1,
+                 lambda t: 1j * np.eye(4), lambda t: [[1, 2], [3]], lambda t: 10**400,
+                 lambda t: np.eye(4) * 1e308, lambda M: np.array([True, False]), lambda M: 1]
+
+
+def _notebook_checkers():
+    """Every checker a grade cell of a committed notebook calls (``exNN.check_...(``)."""
+    import importlib
+    import json
+    import re
+    from pathlib import Path
+
+    found = {}
+    for nb in sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("*.ipynb")):
+        cells = json.loads(nb.read_text())["cells"]
+        code = ["".join(c["source"]) for c in cells if c["cell_type"] == "code"]
+        aliases = dict(re.findall(r"from graphics_transforms\.exercises import (\w+) as (\w+)",
+                                  "\n".join(code)))
+        aliases = {alias: mod for mod, alias in aliases.items()}
+        for c in cells:
+            if not c.get("metadata", {}).get("nbgrader", {}).get("grade"):
+                continue
+            for alias, name in re.findall(r"\b(\w+)\.(check\w*)\(", "".join(c["source"])):
+                if alias in aliases:
+                    mod = importlib.import_module(f"graphics_transforms.exercises.{aliases[alias]}")
+                    f = getattr(mod, name)
+                    found[f"{mod.__name__[30:]}.{name}"] = f
+    assert len(found) >= 20, sorted(found)  # all six notebooks' grade cells
+    return sorted(found.items())
+
+
+@pytest.mark.parametrize("name, check", _notebook_checkers(), ids=[n for n, _ in _notebook_checkers()])
+def test_notebook_checkers_answer_garbage_with_a_message_never_an_exception_or_warning(name, check):
+    import warnings
+
+    import inspect
+
+    n = sum(p.default is p.empty and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)
+            for p in inspect.signature(check).parameters.values())
+    for junk in JUNK + BAD_FUNCTIONS:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a warning would reach stderr: nbgrader scores 0
+            fb = check(*[junk] * n)  # every answer of the exercise is junk
+        assert isinstance(fb, Feedback) and not fb.ok, (name, junk, fb)
+        assert len(fb.message) > 15, fb  # says what was expected and what arrived

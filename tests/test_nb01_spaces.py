@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import graphics_transforms as gt
+from nbexec import kernel_namespace
 
 pv = pytest.importorskip("pyvista")
 vtk = pytest.importorskip("vtk")
@@ -199,7 +200,7 @@ def test_singular_positions_are_explained_not_raised(demo):
     live.ERRORS.clear()
     c, ctl, note = demo["controls"], demo["ctl"], demo["note"]
     saved = {k: w.value for k, w in c.items()}
-    # looking straight down the y axis with the default up hint: the camera's gimbal lock
+    # looking straight down the y axis with the default up hint: no camera frame (w x up = 0)
     for k, v in dict(coi_x=0.0, coi_y=0.0, coi_z=0.0, eye_y=6.0, eye_x=0.0).items():
         c[k].value = v
     good_view = ctl.view.copy()
@@ -546,3 +547,66 @@ def test_checkers_name_the_reversed_w_and_the_unchanged_direction():
     M3 = gt.translate(1.0, 0.0, -2.0) @ gt.rotate_y(np.radians(40)) @ gt.scale(1.0, 1.0, 2.0)
     d = np.array([0.0, -0.6, -0.8])
     assert "unchanged" in sp.check_object_direction(d, M3, d).message
+
+
+# --------------------------------------------------------------------------- issues 11-12
+
+
+@pytest.fixture(scope="module")
+def notebook_ns():
+    """Every code cell of notebook 01 run in order (the solutions in place), as Run All does."""
+    import json
+    from pathlib import Path
+
+    from graphics_transforms import views
+
+    views.setup()
+    nb = json.loads((Path(__file__).parents[1] / "notebooks/01_spaces.ipynb").read_text())
+    ns = kernel_namespace()
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] == "code":
+            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
+    return ns
+
+
+def test_reveals_show_the_answers_the_text_gives(notebook_ns):
+    ns = notebook_ns
+    book, lengths, package = ns["reveal_eq1"]()
+    assert "book v = w×u = [  0. -25.   0.]" in repr(book)              # points down
+    assert lengths == "lengths as printed: |u|, |v|, |w| = [ 5. 25.  5.]"
+    assert "v = u×w = [0. 1. 0.]" in repr(package)                        # the up vector
+    eye, verdict = ns["reveal_behind"]()
+    assert verdict == "in front of the eye: False | in the frustum: False | pixel: [nan nan]"
+    np.testing.assert_allclose(gt.transform_points(ns["V"], ns["behind"])[2], 3.0, atol=1e-9)
+    naive = repr(ns["reveal_naive"]())
+    assert "50.745" in naive and "96." in naive and "2.529" in naive  # left half; z outside [-1, 1]
+    shown, same = ns["reveal_moved"]()
+    assert same == "direction unchanged: True | origin unchanged: False"
+
+
+def test_eq1_as_printed_points_down_for_every_camera():
+    """The one-line proof in the notebook: v = w × (w × ŷ) has y component w_y² − |w|² ≤ 0."""
+    rng = np.random.default_rng(1)
+    for _ in range(200):
+        eye, coi = rng.normal(size=3) * 5, rng.normal(size=3)
+        u, v, w = gt.camera_frame_book(eye, coi)
+        assert v[1] <= 1e-12
+        np.testing.assert_allclose(v[1], w[1] ** 2 - w @ w, rtol=1e-9, atol=1e-9)
+
+
+def test_the_notebooks_exercise_data_are_the_checkers(notebook_ns):
+    from graphics_transforms.exercises import spaces as ex01
+
+    ns = notebook_ns
+    np.testing.assert_array_equal(ns["eye1"], ex01.EX1_EYE)
+    np.testing.assert_array_equal(ns["coi1"], ex01.EX1_COI)
+    c = ex01.CAMERA
+    np.testing.assert_array_equal(ns["EYE"], c["eye"])
+    np.testing.assert_array_equal(ns["COI"], c["coi"])
+    assert (ns["FOV"], ns["NEAR"], ns["FAR"], ns["SIZE"]) == (c["fov"], c["near"], c["far"], c["size"])
+    np.testing.assert_array_equal(ns["point"], ex01.EX2_POINT)
+    np.testing.assert_array_equal(ns["d_world3"], ex01.EX3_DIRECTION)
+    np.testing.assert_allclose(ns["M3"], ex01._ex3_model(), atol=1e-15)
+    assert ex01.check_ex1((ns["u1"], ns["v1"], ns["w1"]))
+    assert ex01.check_ex2_ndc(ns["ndc2"]) and ex01.check_ex2_pixel(ns["pixel2"])
+    assert ex01.check_ex3(ns["d_obj3"])

@@ -18,6 +18,7 @@ views.setup()
 
 from graphics_transforms.views import homogeneous as h  # noqa: E402
 from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
+from nbexec import kernel_namespace
 
 
 # --------------------------------------------------------------------------- controllers
@@ -106,19 +107,19 @@ def test_direction_and_level_up():
 
 
 @pytest.mark.parametrize(
-    "heading, pitch, roll",
+    "heading, elevation, bank",
     list(itertools.product([-180, -90, -30, 0, 45, 90, 180], [-90, -45, 0, 20, 90], [-180, 0, 60])),
 )
-def test_placement_routes_agree_everywhere(heading, pitch, roll):
-    c = h.PlacementController(*np.radians([heading, pitch, roll]), position=(1, 2, 3))
+def test_placement_routes_agree_everywhere(heading, elevation, bank):
+    c = h.PlacementController(*np.radians([heading, elevation, bank]), position=(1, 2, 3))
     assert c.difference < 1e-9
     assert np.all(np.isfinite(c.route_a.matrix)) and np.all(np.isfinite(c.nose_only))
     np.testing.assert_allclose(c.route_b[:3, 2], c.direction, atol=1e-12)
-    along_x = abs(abs(heading) - 90) < 1e-9 and pitch == 0
+    along_x = abs(abs(heading) - 90) < 1e-9 and elevation == 0
     assert bool(c.note) == along_x
 
 
-def test_placement_nose_only_differs_by_a_roll():
+def test_placement_nose_only_differs_by_a_third_rotation():
     c = h.PlacementController(np.radians(40), np.radians(25), 0.0)
     np.testing.assert_allclose(c.nose_only[:3, 2], c.direction, atol=1e-12)  # nose agrees
     assert np.abs(c.nose_only - c.route_b).max() > 1e-3  # but the up does not
@@ -290,10 +291,10 @@ def test_placement_grid_of_directions_including_along_x():
     for hd in (-180, -90, -45, 0, 90, 180):
         for pt in (-90, -30, 0, 30, 90):
             demo.controls["heading"].value = hd
-            demo.controls["pitch"].value = pt
+            demo.controls["elevation"].value = pt
             _assert_clean(demo, n0)
             assert demo.controller.difference < 1e-9
-    demo.controls["heading"].value, demo.controls["pitch"].value = 90, 0
+    demo.controls["heading"].value, demo.controls["elevation"].value = 90, 0
     assert "undefined" in demo.text.value
     assert not demo.scene.actors["yz"].GetVisibility()  # zero-length projection hidden
 
@@ -425,45 +426,45 @@ def test_reviewed_extremes_stay_in_the_image():
         for hd, pt, rl in itertools.product(range(-180, 181, 45), (-90, -45, 0, 45, 90),
                                             (-180, -90, 0, 90)):
             demo.controls["heading"].value = hd
-            demo.controls["pitch"].value = pt
-            demo.controls["roll"].value = rl
-            _assert_in_image(demo, f"x = {x}, heading {hd}, pitch {pt}, roll {rl}")
+            demo.controls["elevation"].value = pt
+            demo.controls["bank"].value = rl
+            _assert_in_image(demo, f"x = {x}, heading {hd}, elevation {pt}, bank {rl}")
 
 
 # --------------------------------------------------------------------------- review fixes
 
 
-def test_placement_gamma_is_level_gamma_plus_roll_and_never_minus_zero():
+def test_placement_gamma_is_level_gamma_plus_bank_and_never_minus_zero():
     for hd, pt, rl in itertools.product((-150, 0, 40, 120), (-60, 0, 25, 80), (-180, -45, 0, 90)):
         c = h.PlacementController(*np.radians([hd, pt, rl]))
-        wrapped = np.degrees(h._wrap(c.level_gamma + c.roll))
-        got = np.degrees(c.route_a.roll)
+        wrapped = np.degrees(h._wrap(c.level_gamma + c.bank))
+        got = np.degrees(c.route_a.z_angle)
         assert abs((wrapped - got + 180) % 360 - 180) < 1e-6, (hd, pt, rl)
-        # γ_level does not depend on the roll slider
+        # γ_level does not depend on the bank slider
         c0 = h.PlacementController(*np.radians([hd, pt, 0]))
         assert abs((np.degrees(c.level_gamma - c0.level_gamma) + 180) % 360 - 180) < 1e-6
         text = c.angles_text()
-        assert "-0.00°" not in text and "roll about the nose" not in text
-        assert "γ, route (a)'s third rotation" in text and "roll slider" in text
+        assert "-0.00°" not in text and "roll" not in text  # roll is 00's turn about world z
+        assert "z angle γ (route (a)'s third rotation" in text and "+ bank" in text
     c = h.PlacementController(np.radians(-180), np.radians(-90), np.radians(-180))
     assert "-0.00°" not in c.angles_text()
 
 
-def test_placement_pitch_90_notes_route_b_singular_case():
-    for pitch in (-90, 90):
-        c = h.PlacementController(np.radians(30), np.radians(pitch), 0.0)
+def test_placement_elevation_90_notes_route_b_singular_case():
+    for elevation in (-90, 90):
+        c = h.PlacementController(np.radians(30), np.radians(elevation), 0.0)
         assert "parallel to the usual up hint" in c.up_note and not c.note
         assert np.all(np.isfinite(c.route_b)) and c.difference < 1e-9
     assert not h.PlacementController(np.radians(30), np.radians(89), 0.0).up_note
     demo = h.PlacementView()
-    demo.controls["pitch"].value = 90
+    demo.controls["elevation"].value = 90
     assert "route (b)&#x27;s singular case" in demo.text.value
     assert "gt-note" in demo.text.value and "⚠" not in demo.text.value  # a note, not a failure
     assert not demo.view.status.is_error and "⚠" not in demo.view.status.value
-    demo.controls["pitch"].value = 25
+    demo.controls["elevation"].value = 25
     assert "gt-note" not in demo.text.value
     demo.controls["heading"].value = 90
-    demo.controls["pitch"].value = 0
+    demo.controls["elevation"].value = 0
     assert "undefined" in demo.text.value and "⚠" not in demo.text.value
 
 
@@ -521,7 +522,7 @@ def test_run_all_leaves_every_view_as_the_cell_that_built_it():
     from pathlib import Path
 
     nb = json.loads((Path(__file__).parents[1] / "notebooks/02_homogeneous_matrices.ipynb").read_text())
-    ns, built = {}, {}
+    ns, built = kernel_namespace(), {}
     for i, cell in enumerate(nb["cells"]):
         if cell["cell_type"] != "code":
             continue
@@ -560,3 +561,91 @@ def test_placement_gamma_at_180_prints_one_way():
     text = c.angles_text()
     assert "-180.00°" not in text and "about the nose): 180.00°" in text
     assert "= 180.00° that levels the wings" in text
+
+
+# --------------------------------------------------------------------------- issues 11-12
+
+
+@pytest.fixture(scope="module")
+def notebook_ns():
+    """Every code cell of notebook 02 run in order (the solutions in place), as Run All does."""
+    import json
+    from pathlib import Path
+
+    nb = json.loads((Path(__file__).parents[1] / "notebooks/02_homogeneous_matrices.ipynb").read_text())
+    ns = kernel_namespace()
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] == "code":
+            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
+    return ns
+
+
+def test_reveals_move_their_views_and_show_the_answers_the_text_gives(notebook_ns):
+    ns = notebook_ns
+    assert ns["conventions"].controls["angle"].value == 0          # Run All revealed nothing
+    assert ns["order"].controls["angle"].value == 0
+    assert ns["eq11"].controls["s"].value == 1.0
+    text, shown = ns["reveal_conventions"]()
+    assert ns["conventions"].controls["angle"].value == 90 and "[2. 1. 0.]" in text
+    assert "column: P' = [2.0, 1.0, 0.0]" in ns["conventions"]._repr_mimebundle_()["text/plain"]
+    summary, same, _ = ns["reveal_order"]()
+    assert ns["order"].controls["angle"].value == 60
+    assert summary.endswith("R·T puts it at (1.5, 0, -2.6)") and "(3, 0, 0)" in summary
+    assert same == "same orientation: True"
+    shown, text = ns["reveal_ry"]()
+    assert ns["basic"].controller.kind == "rotate about y (EQ 13)"
+    assert text == "z goes to [1. 0. 0.], x goes to [ 0.  0. -1.]"
+    assert ns["reveal_eq11"]().endswith("-> divide by w -> [2. 2. 2.]")
+    assert ns["eq11"].controller.matrix[3, 3] == 0.5
+    right, wrong, _ = ns["reveal_inverse_order"]()
+    assert right == "R⁻¹ T⁻¹ · T R = I: True" and wrong == "T⁻¹ R⁻¹ · T R = I: False"
+    shown, text = ns["reveal_half_turn"]()
+    assert text == "origin goes to [3. 0. 0.], nose points along [ 0.  0. -1.]"
+    literal, right, unit = ns["reveal_literal"]()
+    assert literal.startswith("β′ = 45.00°") and "[0.707 0.5   0.5  ]" in literal
+    assert right.startswith("β = 35.26°") and "[0.577 0.577 0.577]" in right
+    nose, third, _ = ns["reveal_routes"]()
+    assert nose == "same nose: True | same matrix: False"
+    assert third == "with the third rotation, z angle γ = 30.00°: same matrix: True"
+
+
+def test_the_notebooks_exercise_data_are_the_checkers(notebook_ns):
+    from graphics_transforms.exercises import homogeneous as ex02
+
+    ns = notebook_ns
+    np.testing.assert_array_equal(ns["p3"], ex02.EX3["pivot"])
+    np.testing.assert_array_equal(ns["position"], ex02.EX4["position"])
+    np.testing.assert_array_equal(ns["target"], ex02.EX4["target"])
+    np.testing.assert_array_equal(ns["G"], ex02.EX5_G)
+    # and the solutions pass, the hidden tests too
+    assert ex02.check_ex1(ns["M1"]) and ex02.check_ex3(ns["M3"]) and ex02.check_ex4(ns["M4"])
+    assert ex02.check_ex2(ns["my_rotate_y"]) and ex02.check_ex2(ns["my_rotate_y"], hidden=True)
+    assert ex02.check_ex5a(ns["G_is_rigid"])
+    assert ex02.check_ex5b(ns["my_is_rigid"]) and ex02.check_ex5b(ns["my_is_rigid"], hidden=True)
+
+
+def test_eq6_cost_cell_and_inverse_cells(notebook_ns):
+    ns = notebook_ns
+    np.testing.assert_allclose(ns["V"] @ ns["C"], np.eye(4), atol=1e-12)   # V = [u v -w EYE]⁻¹
+    np.testing.assert_allclose(gt.transform_points(gt.compose(*ns["Ms"]), ns["pts"]),
+                               ns["one_at_a_time"], atol=1e-9)
+
+
+def test_placement_view_says_heading_elevation_bank_not_pitch_or_roll():
+    demo = h.PlacementView()
+    assert set(demo.controls) == {"heading", "elevation", "bank", "x"}
+    descriptions = [w.description for w in demo.controls.values()]
+    assert descriptions[:3] == ["heading (°)", "elevation (°)", "bank (°)"]
+    html = demo._repr_mimebundle_()["text/html"]
+    assert "pitch" not in html and "roll" not in html
+    # elevation is nose-up positive: elevation e is the nose of 00's pitch -e (about +x)
+    c = h.PlacementController(0.0, np.radians(25), 0.0)
+    np.testing.assert_allclose(c.direction, gt.rotate_x(np.radians(-25))[:3, 2], atol=1e-12)
+    assert c.direction[1] > 0
+
+
+def test_conventions_view_starts_where_told():
+    demo = h.ConventionsView(angle_deg=0)
+    assert demo.controls["angle"].value == 0
+    np.testing.assert_allclose(demo.controller.column_result, [3, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(h.ConventionsView().controller.column_result, [2, 1, 0], atol=1e-12)

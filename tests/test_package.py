@@ -18,8 +18,13 @@ CITING_MODULES = {
     "graphics_transforms.camera",
     "graphics_transforms.orthonormal",
     "graphics_transforms.exercises",
+    "graphics_transforms.exercises.start_here",
     "graphics_transforms.exercises.spaces",
     "graphics_transforms.exercises.homogeneous",
+    "graphics_transforms.drift",
+    "graphics_transforms.exercises.incremental",
+    "graphics_transforms.exercises.gimbal",
+    "graphics_transforms.exercises.slerp",
 }
 
 

@@ -18,6 +18,7 @@ pytest.importorskip("pyvista")
 nbformat = pytest.importorskip("nbformat")
 
 from graphics_transforms import views  # noqa: E402
+from nbexec import kernel_namespace
 
 NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "notebooks" / "00_start_here.ipynb"
 
@@ -25,7 +26,7 @@ NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "notebooks" / "00_start
 @pytest.fixture(scope="module")
 def pilot():
     nb = nbformat.read(NOTEBOOK, as_version=4)
-    ns: dict = {}
+    ns: dict = kernel_namespace()
     for cell in nb.cells:
         if cell.cell_type == "code":
             exec(compile(cell.source, f"{NOTEBOOK.name}", "exec"), ns)
@@ -100,7 +101,7 @@ def test_gimbal_lock_claim_in_the_text(pilot):
 
 def _run_all():
     nb = nbformat.read(NOTEBOOK, as_version=4)
-    ns: dict = {}
+    ns: dict = kernel_namespace()
     for cell in nb.cells:
         if cell.cell_type == "code":
             exec(compile(cell.source, f"{NOTEBOOK.name}", "exec"), ns)
@@ -143,8 +144,10 @@ def test_reveals_set_the_pose_their_answers_describe():
 def test_exercise_solution_passes_and_the_slips_are_named():
     _, ns = _run_all()
     ns["scene"].close()
-    assert ns["check_rotation"](ns["M_ex"], ns["gt"].rotate_y, np.radians(-90))
+    ex00 = ns["ex00"]
+    assert ex00.check_ex1_matrix(ns["M_ex"]) and ex00.check_ex1_wing(ns["wing_ex"])
     np.testing.assert_allclose(ns["M_ex"][:3, 2], [-1, 0, 0], atol=1e-12)  # nose along -x
+    np.testing.assert_allclose(ns["wing_ex"], [0, 0, 1], atol=1e-12)     # left wing along +z
 
 
 def test_code_cells_are_short_and_markers_balanced():
@@ -171,13 +174,20 @@ def test_committed_live_view_output_shows_controls_and_matrix():
     assert "gt-matrix" in html and "M =" in html
 
 
-def test_contents_table_links_only_existing_notebooks():
+TOPIC_NOTEBOOKS = {"01_spaces.ipynb", "02_homogeneous_matrices.ipynb",
+                   "03_incremental_rotation.ipynb", "04_gimbal_lock.ipynb",
+                   "05_quaternion_slerp.ipynb"}
+
+
+def test_contents_table_links_all_five_topic_notebooks():
     import re
 
     nb = nbformat.read(NOTEBOOK, as_version=4)
+    table = nb.cells[0].source
+    assert set(re.findall(r"\]\(([^)#]+\.ipynb)", table)) == TOPIC_NOTEBOOKS
     text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
-    links = set(re.findall(r"\]\(([^)#]+\.ipynb)", text))
-    assert links == {"01_spaces.ipynb", "02_homogeneous_matrices.ipynb"}
-    for link in links:
-        assert (NOTEBOOK.parent / link).exists()
-    assert "EQ 2–17" in text and "FIGURE 10–13" in text and "EQ 2–8" not in text
+    assert "coming" not in text.lower()
+    for link in set(re.findall(r"\]\(([^)#]+\.ipynb)", text)):
+        assert (NOTEBOOK.parent / link).exists(), f"00 links {link}, which does not exist"
+    for cited in ("EQ 2–17", "FIGURE 10–13", "FIGURE 14–18", "FIGURE 19–24", "EQ 20–28"):
+        assert cited in table

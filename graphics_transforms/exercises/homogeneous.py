@@ -1,8 +1,15 @@
 """Checkers of notebook 02 (homogeneous matrices, EQ 2–17): feedback that names the mistake.
 
 Numpy and the core only (a grade cell imports nothing heavy). The general
-checkers take the exercise's data as arguments; the ``check_ex*`` functions
-hold the notebook's own data, so the student's copy never shows the answer.
+checkers (:func:`check_composition`, :func:`check_pose`,
+:func:`check_rigid_classifier`) take the exercise's data as arguments; the
+``check_ex*`` functions hold the notebook's own data (the constants below, which
+the notebook's exercise statements repeat as plain numbers), so a grade cell
+shows no expected value: ``feedback = ex02.check_ex1(M1)``.
+
+Exercises 2 and 5b grade a *function*; their ``hidden=True`` variants try other
+inputs than the visible grade cell (nbgrader's hidden tests), so an answer tuned
+to the visible cases does not pass.
 """
 
 from __future__ import annotations
@@ -11,9 +18,29 @@ import numpy as np
 
 from .. import placement as _pl
 from .. import transforms as _t
+from .._validate import real_array
 from .common import REVERSED_MSG, Feedback, check_array, common_matrix_mistakes
 
-__all__ = ["check_composition", "check_pose", "check_rigid_classifier", "RIGID_CASES"]
+__all__ = ["check_composition", "check_pose", "check_rigid_classifier", "RIGID_CASES",
+           "check_rotation_builder", "check_pivot_rotation",
+           "check_ex1", "check_ex2", "check_ex3", "check_ex4", "check_ex5a", "check_ex5b",
+           "EX5_G"]
+
+# The notebook's data (tests/test_nb02_homogeneous.py checks that the notebook says the same).
+#: Exercise 1: scale, then rotate about y (radians), then translate.
+EX1 = dict(scale_xyz=(2.0, 1.0, 1.0), angle=float(np.radians(30.0)), offset=(1.0, 0.0, -2.0))
+#: Exercise 2: the angles (radians) the hand-built Ry is tried at, visible and hidden.
+EX2_ANGLES = tuple(float(np.radians(a)) for a in (30.0, 90.0, -120.0))
+EX2_HIDDEN_ANGLES = tuple(float(np.radians(a)) for a in (0.0, 45.0, -75.0, 180.0, 250.0, 0.01))
+#: Exercise 3: turn about the vertical line (direction +y) through the pivot, radians.
+EX3 = dict(pivot=(2.0, 0.0, 1.0), axis=(0.0, 1.0, 0.0), angle=float(np.radians(90.0)))
+#: Exercise 4: the aircraft's position, the target its nose points at, the up hint.
+EX4 = dict(position=(-1.0, 0.0, 1.0), target=(3.0, 2.0, 1.0), up_hint=(0.0, 1.0, 0.0))
+#: Exercise 5a's matrix G.
+EX5_G = np.array([[0.0, 1.0, 0.0, 0.0],
+                  [1.0, 0.0, 0.0, 0.0],
+                  [0.0, 0.0, 1.0, 3.0],
+                  [0.0, 0.0, 0.0, 1.0]])
 
 
 
@@ -22,7 +49,9 @@ def check_composition(answer, *, scale_xyz, angle, offset) -> Feedback:
 
     Right answer ``T(offset) · Ry(angle) · S(scale_xyz)`` (EQ 6: rightmost
     first). Names: the transpose (row vectors, EQ 7), the reversed order
-    ``S·Ry·T``, other wrong orders, degrees passed as radians, a wrong sign.
+    ``S·Ry·T``, each of the other four orders (``R·T·S``, ``T·S·R``,
+    ``S·T·R``, ``R·S·T``), a missing translation, degrees passed as radians,
+    a wrong sign.
     """
 
     def build(theta):
@@ -36,9 +65,12 @@ def check_composition(answer, *, scale_xyz, angle, offset) -> Feedback:
         "the rotation acts after the translation (R·T·S): the aircraft swings about the "
         "world origin instead of turning in place"] = _t.compose(R, T, S)
     mistakes[
-        "the scale acts last (T·S·R or S·T·R): a non-uniform scale after the rotation "
+        "the scale acts after the rotation (T·S·R): a non-uniform scale after the rotation "
         "stretches along the world axes, not the aircraft's"] = _t.compose(T, S, R)
-    mistakes["the translation is scaled too (S·T·R)"] = _t.compose(S, T, R)
+    mistakes["the scale acts after the rotation and scales the translation too (S·T·R)"] = \
+        _t.compose(S, T, R)
+    mistakes["the translation acts first (R·S·T): it is rotated and stretched with the "
+             "aircraft; translate last"] = _t.compose(R, S, T)
     mistakes["the translation is missing"] = _t.compose(R, S)
     return check_array(answer, build(angle), mistakes=mistakes, name="your matrix")
 
@@ -80,9 +112,10 @@ def check_pose(answer, *, nose, up_hint, position) -> Feedback:
     mistakes["the axes are not unit length: normalise X, Y and Z (EQ 16 needs unit axes)"] = unnorm
     fb = check_array(answer, right, mistakes=mistakes, name="your matrix")
     if not fb and fb.message.startswith("not quite"):
-        a = np.asarray(answer, dtype=float)
+        a = np.asarray(answer, dtype=float)  # check_array accepted it: real, finite
         if a.shape == (4, 4):
-            report = _pl.rigid_motion_report(a)
+            with np.errstate(all="ignore"):
+                report = _pl.rigid_motion_report(a)
             if not report.rigid:
                 return Feedback(False, f"{fb.message}; and it is {report}")
     return fb
@@ -116,17 +149,28 @@ def _rigid_cases():
 RIGID_CASES = _rigid_cases()
 
 
-def check_rigid_classifier(func) -> Feedback:
+def check_rigid_classifier(func, cases=None) -> Feedback:
     """Exercise 3: ``func(M) -> bool`` must decide whether a 4×4 is a rigid motion.
 
     Runs ``func`` on :data:`RIGID_CASES` (rigid motions, the transposed one,
     scales, the EQ 11 scale through w, a mirror, a shear, rounding noise, a
     perspective matrix) and names the first case it gets wrong, with the
     reason from :func:`~graphics_transforms.placement.rigid_motion_report`.
+    ``cases`` replaces the list (same ``(description, M, rigid?)`` form).
     """
-    for desc, M, expected in RIGID_CASES:
+    import warnings
+
+    if not callable(func):
+        return Feedback(False, f"expected a function M -> True/False, got {type(func).__name__}")
+    cases = RIGID_CASES if cases is None else cases
+    for desc, M, expected in cases:
         try:
-            got = func(M.copy())
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # nothing on stderr: nbgrader scores it as 0
+                got = func(M.copy())
+        except NotImplementedError:
+            return Feedback(False, "not answered yet: the function still raises "
+                                   "NotImplementedError")
         except Exception as exc:  # the student's code: report, don't crash
             return Feedback(False, f"your function raised {type(exc).__name__}: {exc} on {desc}")
         if not isinstance(got, (bool, np.bool_)):
@@ -146,6 +190,176 @@ def check_rigid_classifier(func) -> Feedback:
                 if "w (EQ 11)" in desc:
                     hint = "check the bottom-right entry too; " + hint
             return Feedback(False, f"wrong on {desc}: you said {bool(got)}; {hint}")
-    return Feedback(True, f"Correct on all {len(RIGID_CASES)} test matrices")
+    return Feedback(True, f"Correct on all {len(cases)} test matrices")
 
 
+
+
+# --------------------------------------------------------------------------- exercise 2
+
+
+def _call(func, *args):
+    """``func(*args)`` as a float array, or a Feedback saying what went wrong (never raises)."""
+    import warnings
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # nothing on stderr: nbgrader scores stderr as 0
+            out = func(*args)
+    except NotImplementedError:
+        return Feedback(False, "not answered yet: the function still raises NotImplementedError")
+    except Exception as exc:  # the student's code: report, don't crash
+        return Feedback(False, f"your function raised {type(exc).__name__}: {exc}")
+    if out is None:
+        return Feedback(False, "your function returned None (missing a return?)")
+    a, what = real_array(out)
+    if a is None:
+        return Feedback(False, f"expected a 4x4 matrix of numbers, got {what}")
+    return a
+
+
+def check_rotation_builder(func, angles) -> Feedback:
+    """Exercise 2 (EQ 13): ``func(theta)`` must return ``rotate_y(theta)`` for each angle (radians).
+
+    Names, at the first angle where ``func`` is wrong: the sines in the wrong
+    corners (EQ 13's −sin θ belongs bottom-left: that matrix is ``Ry(−θ)``), the
+    pattern of EQ 12 or EQ 14 (a turn about x or z), degrees converted once too
+    often, cos and sin swapped, the y row and column or the homogeneous 1 lost,
+    a 3×3 instead of a 4×4.
+    """
+    if not callable(func):
+        return Feedback(False, f"expected a function theta -> 4x4 matrix, got {type(func).__name__}")
+    for theta in angles:
+        at = f"at theta = {np.degrees(theta):g}° (in radians: {theta:.4g})"
+        M = _call(func, theta)
+        if isinstance(M, Feedback):
+            return M if M.message.startswith("not answered") else Feedback(False, f"{M.message} {at}")
+        if M.shape == (3, 3):
+            return Feedback(False, f"a 3x3 matrix {at}: EQ 13 is 4x4 (bottom row 0 0 0 1, last "
+                                   "column 0 for a pure rotation)")
+        right = _t.rotate_y(theta)
+        c, s_ = np.cos(theta), np.sin(theta)
+        swapped = np.array([[s_, 0, c, 0], [0, 1, 0, 0], [-c, 0, s_, 0], [0, 0, 0, 1]])
+        no_y = right.copy()
+        no_y[1, 1] = 0.0
+        no_w = right.copy()
+        no_w[3, 3] = 0.0
+        mistakes = {
+            "the sines are in the wrong corners: that is Ry(-theta). EQ 13 puts -sin(theta) "
+            "bottom-left, because Ry(+90°) turns z toward +x": _t.rotate_y(-theta),
+            "this is the pattern of EQ 12, a turn about x: Ry leaves the y row and column alone "
+            "and mixes x and z": _t.rotate_x(theta),
+            "this is the pattern of EQ 14, a turn about z: Ry leaves the y row and column alone "
+            "and mixes x and z": _t.rotate_z(theta),
+            "this is Ry(np.radians(theta)): theta is already in radians, don't convert it":
+                _t.rotate_y(np.radians(theta)),
+            "cos and sin are swapped: the diagonal entries are cos(theta)": swapped,
+            "the middle entry (row y, column y) must be 1: y does not change": no_y,
+            "the bottom-right entry must be 1 (EQ 13's last row is 0 0 0 1)": no_w,
+        }
+        fb = check_array(M, right, mistakes=mistakes, name="your matrix")
+        if not fb:
+            return Feedback(False, f"{fb.message} ({at})")
+    return Feedback(True, f"Correct at all {len(angles)} angles")
+
+
+def check_ex2(func, *, hidden: bool = False) -> Feedback:
+    """Exercise 2: ``my_rotate_y(theta)``, EQ 13 by hand; ``hidden`` tries other angles."""
+    return check_rotation_builder(func, EX2_HIDDEN_ANGLES if hidden else EX2_ANGLES)
+
+
+# --------------------------------------------------------------------------- exercise 3
+
+
+def check_pivot_rotation(answer, *, pivot, axis, angle) -> Feedback:
+    """Exercise 3: turn by ``angle`` about the line through ``pivot`` along ``axis`` (EQ 6, EQ 9–14).
+
+    Right answer ``T(p) · R · T(−p)`` (move the pivot to the origin, rotate,
+    move it back; :func:`~graphics_transforms.placement.rotate_about_point`).
+    Names: the order of the translations reversed (``T(−p)·R·T(p)``), the
+    rotation about the origin, the move back or the move to the origin
+    missing, the rotation outermost (``R·T(p)·T(−p)`` is ``R``), degrees, the
+    sign, the transpose (row vectors).
+    """
+    p = np.asarray(pivot, dtype=float)
+    R = _t.rotate_axis(axis, angle)
+    Tp, Tm = _t.translate(p), _t.translate(-p)
+    right = _pl.rotate_about_point(p, axis, angle)
+    mistakes = {
+        "the translations are swapped (T(-p)·R·T(p)): first move the pivot to the origin with "
+        "T(-p), rotate, then move it back with T(p): M = T(p)·R·T(-p)": _t.compose(Tm, R, Tp),
+        "this turns about the world origin, not about the pivot: move the pivot to the origin "
+        "first, T(-p), and back afterwards, T(p)": R,
+        "the move back T(p) is missing: M = T(p)·R·T(-p)": _t.compose(R, Tm),
+        "the move to the origin T(-p) is missing: M = T(p)·R·T(-p)": _t.compose(Tp, R),
+        "the pivot is moved the wrong way before the rotation (T(p)·R·T(p))":
+            _t.compose(Tp, R, Tp),
+        "looks like degrees passed as radians: convert with np.radians(...) first":
+            _pl.rotate_about_point(p, axis, np.degrees(angle)),
+        "this turns the wrong way: flip the angle's sign (right-hand rule about the axis)":
+            _pl.rotate_about_point(p, axis, -angle),
+    }
+    return check_array(answer, right, mistakes=mistakes, name="your matrix")
+
+
+def check_ex3(M3) -> Feedback:
+    """Exercise 3 (EQ 6, EQ 13): 90° about the vertical line through (2, 0, 1) (:data:`EX3`)."""
+    return check_pivot_rotation(M3, **EX3)
+
+
+# --------------------------------------------------------------------------- exercises 1, 4, 5
+
+
+def check_ex1(M1) -> Feedback:
+    """Exercise 1 (EQ 6): scale (2, 1, 1), then rotate 30° about y, then translate (1, 0, −2) (:data:`EX1`)."""
+    return check_composition(M1, **EX1)
+
+
+def check_ex4(M4) -> Feedback:
+    """Exercise 4 (EQ 15–16): the aircraft at :data:`EX4`'s position, nose toward its target, up near +y."""
+    p = np.asarray(EX4["position"], dtype=float)
+    return check_pose(M4, nose=np.asarray(EX4["target"], dtype=float) - p,
+                      up_hint=EX4["up_hint"], position=p)
+
+
+def check_ex5a(answer) -> Feedback:
+    """Exercise 5a (EQ 17): is :data:`EX5_G` a rigid motion? (``False``: a mirror, det −1.)"""
+    from .common import check_bool
+
+    return check_bool(answer, bool(_pl.is_rigid_motion(EX5_G)),
+                      why=str(_pl.rigid_motion_report(EX5_G)))
+
+
+def _hidden_rigid_cases():
+    rng = np.random.default_rng(20261215)
+    cases = []
+    for i in range(3):
+        axis, angle, t = rng.normal(size=3), float(rng.uniform(-np.pi, np.pi)), rng.normal(size=3)
+        cases.append((f"a random rigid motion (#{i + 1})",
+                      _t.compose(_t.translate(t), _t.rotate_axis(axis, angle)), True))
+    half = _t.compose(_t.translate(0.0, -1.0, 4.0), _t.rotate_x(np.pi))
+    nearly = _t.scale(1.001, 1.0, 1.0)
+    bottom = _t.rotate_y(0.3)
+    bottom[3, 3] = 2.0
+    flip_t = _t.compose(_t.translate(1.0, 1.0, 1.0), _t.scale(-1.0, 1.0, 1.0))
+    noisy = _t.compose(_t.translate(2.0, 0.0, 0.0), _t.rotate_z(2.0))
+    noisy[:3, :3] += 1e-8
+    point_reflection = _t.scale(-1.0)
+    cases += [
+        ("a half turn about x with a translation (trace -1, still a rotation)", half, True),
+        ("a scale by 1.001 along x", nearly, False),
+        ("a rotation whose bottom-right entry is 2", bottom, False),
+        ("a mirror followed by a translation", flip_t, False),
+        ("a rotation with rounding noise of 1e-8", noisy, True),
+        ("the point reflection scale(-1) (det -1)", point_reflection, False),
+    ]
+    return cases
+
+
+#: Exercise 5b's hidden cases: other rigid and non-rigid matrices than :data:`RIGID_CASES`.
+HIDDEN_RIGID_CASES = _hidden_rigid_cases()
+
+
+def check_ex5b(func, *, hidden: bool = False) -> Feedback:
+    """Exercise 5b (EQ 17): ``my_is_rigid(M)``; ``hidden`` tries :data:`HIDDEN_RIGID_CASES` instead."""
+    return check_rigid_classifier(func, HIDDEN_RIGID_CASES if hidden else None)

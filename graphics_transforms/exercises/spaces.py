@@ -1,8 +1,11 @@
 """Checkers of notebook 01 (spaces, EQ 1, FIGURE 7–9): feedback that names the mistake.
 
 Numpy and the core only (a grade cell imports nothing heavy). The general
-checkers take the exercise's data as arguments; the ``check_ex*`` functions
-hold the notebook's own data, so the student's copy never shows the answer.
+checkers (:func:`check_camera_frame`, :func:`check_pixel`,
+:func:`check_object_direction`) take the exercise's data as arguments; the
+``check_ex*`` functions hold the notebook's own data (the constants below, which
+the notebook's exercise cells repeat as plain numbers), so a grade cell shows no
+expected value: ``feedback = ex01.check_ex2_pixel(pixel2)``.
 """
 
 from __future__ import annotations
@@ -11,9 +14,26 @@ import numpy as np
 
 from .. import camera as _cam
 from .. import pipeline as _pl
+from .. import transforms as _t
+from .._validate import real_array
 from .common import NEGATION_MSG, Feedback, check_array
 
-__all__ = ["check_camera_frame", "check_pixel", "check_object_direction"]
+__all__ = ["check_camera_frame", "check_pixel", "check_object_direction",
+           "check_ex1", "check_ex2_ndc", "check_ex2_pixel", "check_ex3"]
+
+# The notebook's data (tests/test_nb01_spaces.py checks that the notebook uses the same).
+#: Exercise 1: the camera's EYE and COI.
+EX1_EYE, EX1_COI = (-4.0, 2.0, 3.0), (1.0, 0.0, -1.0)
+#: Sections 4–5's camera (exercise 2): EYE, COI, vertical field of view (radians),
+#: near, far, image size (width, height) in pixels.
+CAMERA = dict(eye=(3.5, 2.5, 5.5), coi=(0.0, 0.3, 0.0), fov=float(np.radians(45.0)),
+              near=1.5, far=10.0, size=(256, 192))
+#: Exercise 2: the world point to project.
+EX2_POINT = (0.8, 1.2, -0.5)
+#: Exercise 3: the stretched aircraft's model matrix and the world-space ray direction.
+EX3_MODEL_FACTORS = dict(offset=(1.0, 0.0, -2.0), angle_y=float(np.radians(40.0)),
+                         scale=(1.0, 1.0, 2.0))
+EX3_DIRECTION = (0.0, -0.6, -0.8)
 
 
 def _unit(v):
@@ -22,6 +42,7 @@ def _unit(v):
     return v / n if n > 1e-12 else v
 
 
+@np.errstate(over="ignore", invalid="ignore")  # a huge answer is judged, not warned about
 def check_camera_frame(answer, eye, coi, up=(0.0, 1.0, 0.0)) -> Feedback:
     """Exercise: the camera frame ``(u, v, w)`` for EYE, COI (EQ 1, corrected).
 
@@ -31,10 +52,9 @@ def check_camera_frame(answer, eye, coi, up=(0.0, 1.0, 0.0)) -> Feedback:
     """
     if answer is None:
         return Feedback(False, "no answer yet: return (u, v, w)")
-    try:
-        a = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return Feedback(False, f"expected three 3-vectors (u, v, w), got {type(answer).__name__}")
+    a, what = real_array(answer)
+    if a is None:
+        return Feedback(False, f"expected three 3-vectors (u, v, w) of numbers, got {what}")
     if a.shape != (3, 3):
         return Feedback(False, f"expected three 3-vectors (u, v, w), got shape {a.shape}")
     u, v, w = _cam.camera_frame(eye, coi, up)
@@ -47,6 +67,9 @@ def check_camera_frame(answer, eye, coi, up=(0.0, 1.0, 0.0)) -> Feedback:
             return Feedback(False, "the directions are right but the vectors are not unit length: "
                                    "normalise each one (EQ 1 as printed forgets to)")
     mistakes = {
+        "u, v and w are the columns of your array, not its rows: give the three vectors "
+        "(u, v, w) one after the other, e.g. as a tuple":
+            expected.T,
         "v points down: that is EQ 1 as printed (v = w × u); the up vector is u × w":
             np.stack([u, -v, w]),
         "this is EQ 1 exactly as printed: v = w × u points down, and nothing is normalised":
@@ -133,3 +156,64 @@ def check_object_direction(answer, model, direction_world) -> Feedback:
         NEGATION_MSG: -expected,
     }
     return check_array(answer, expected, mistakes=mistakes, name="the object-space direction")
+
+
+def _ex3_model() -> np.ndarray:
+    f = EX3_MODEL_FACTORS
+    return _t.compose(_t.translate(f["offset"]), _t.rotate_y(f["angle_y"]), _t.scale(*f["scale"]))
+
+
+def check_ex1(frame) -> Feedback:
+    """Exercise 1 (EQ 1): the unit camera frame ``(u, v, w)`` for :data:`EX1_EYE`, :data:`EX1_COI`."""
+    return check_camera_frame(frame, EX1_EYE, EX1_COI)
+
+
+def _ex2_projection():
+    c = CAMERA
+    w, h = c["size"]
+    V = _pl.view_matrix(c["eye"], c["coi"])
+    P = _pl.perspective_matrix(c["fov"], w / h, c["near"], c["far"])
+    return _pl.project_points(EX2_POINT, V, P, _pl.viewport_matrix(w, h))
+
+
+def check_ex2_ndc(ndc) -> Feedback:
+    """Exercise 2, part 1 (FIGURE 8): the NDC ``(x, y, z)`` of :data:`EX2_POINT`, after the divide.
+
+    Names: no perspective divide (the clip coordinates' x, y, z), dividing by
+    ``z`` instead of ``w``, the 4-vector kept (``w/w = 1`` as a fourth entry),
+    pixels instead of NDC, the eye-space point.
+    """
+    pr = _ex2_projection()
+    expected = pr.ndc
+    a, _ = real_array(ndc)
+    if a is not None and a.shape == (4,) and np.allclose(a, np.append(expected, 1.0), atol=1e-6):
+        return Feedback(False, "right numbers, but NDC is a 3-vector: keep x, y, z of the "
+                               "divided clip coordinates (the fourth is w/w = 1)")
+    clip = pr.clip
+    mistakes = {
+        "no perspective divide: divide x, y, z of the clip coordinates by their w": clip[:3],
+        "divided by z instead of w: the perspective divide uses the fourth clip coordinate, "
+        "w_clip = -z_eye": clip[:3] / clip[2],
+        "those are eye-space coordinates: apply the projection Proj, then divide by w": pr.eye,
+    }
+    return check_array(ndc, expected, mistakes=mistakes, name="ndc2")
+
+
+def check_ex2_pixel(pixel) -> Feedback:
+    """Exercise 2, part 2 (FIGURE 8): the pixel ``(x, y)``, y down, of :data:`EX2_POINT`.
+
+    The mistakes named are :func:`check_pixel`'s (y measured upwards, no
+    divide, NDC instead of pixels, half a pixel off, x and y swapped, ...).
+    """
+    c = CAMERA
+    return check_pixel(pixel, EX2_POINT, c["eye"], c["coi"], c["fov"], c["near"], c["far"],
+                       c["size"])
+
+
+def check_ex3(direction) -> Feedback:
+    """Exercise 3 (FIGURE 9): the unit object-space direction of :data:`EX3_DIRECTION`.
+
+    The model matrix is ``translate(1, 0, -2) · rotate_y(40°) · scale(1, 1, 2)``;
+    the mistakes named are :func:`check_object_direction`'s.
+    """
+    return check_object_direction(direction, _ex3_model(), EX3_DIRECTION)

@@ -20,9 +20,10 @@ Two layers, GUIDE §5:
   tests sweep across their ranges. ``OrderView``'s angle slider is notebook
   02's main slider (CSS class ``gt-main-slider``).
 
-Also here: the exercise checkers of notebook 02 (:func:`check_composition`,
-:func:`check_pose`, :func:`check_rigid_classifier`; numpy + core only) and
-:func:`plot_projections`, the notebook's own FIGURE 11–12.
+Also here: :func:`plot_projections`, the notebook's own FIGURE 11–12, and, re-exported
+from :mod:`graphics_transforms.exercises.homogeneous` (numpy + core only), notebook 02's
+general checkers (:func:`check_composition`, :func:`check_pose`,
+:func:`check_rigid_classifier`).
 """
 
 from __future__ import annotations
@@ -335,68 +336,76 @@ class PivotController:
 # --------------------------------------------------------------------------- FIGURE 10-13
 
 
-def direction_from_angles(heading, pitch) -> np.ndarray:
-    """Unit nose direction from a heading (about y, from +z toward +x) and a pitch (up from the x-z plane).
+def direction_from_angles(heading, elevation) -> np.ndarray:
+    """Unit nose direction from a heading (about y, from +z toward +x) and an elevation.
 
-    ``(cos p · sin h, sin p, cos p · cos h)``; heading 0, pitch 0 is +z (the
-    aircraft's object-space nose). Radians; stacks broadcast.
+    The elevation is the angle of the nose **above** the x-z plane (nose up is
+    positive; notebook 00's *pitch* about +x has the opposite sign: pitch
+    +30° is nose down). ``(cos e · sin h, sin e, cos e · cos h)``; heading 0,
+    elevation 0 is +z (the aircraft's object-space nose). Radians; stacks
+    broadcast.
     """
-    h, p = np.asarray(heading, dtype=float), np.asarray(pitch, dtype=float)
-    return np.stack([np.cos(p) * np.sin(h), np.sin(p), np.cos(p) * np.cos(h)], axis=-1)
+    h, e = np.asarray(heading, dtype=float), np.asarray(elevation, dtype=float)
+    return np.stack([np.cos(e) * np.sin(h), np.sin(e), np.cos(e) * np.cos(h)], axis=-1)
 
 
-def level_up(heading, pitch) -> np.ndarray:
-    """The up direction of a wings-level aircraft with that heading and pitch (⟂ the nose)."""
-    h, p = np.asarray(heading, dtype=float), np.asarray(pitch, dtype=float)
-    return np.stack([-np.sin(p) * np.sin(h), np.cos(p), -np.sin(p) * np.cos(h)], axis=-1)
+def level_up(heading, elevation) -> np.ndarray:
+    """The up direction of a wings-level aircraft with that heading and elevation (⟂ the nose)."""
+    h, e = np.asarray(heading, dtype=float), np.asarray(elevation, dtype=float)
+    return np.stack([-np.sin(e) * np.sin(h), np.cos(e), -np.sin(e) * np.cos(h)], axis=-1)
 
 
 class PlacementController:
     """Place the aircraft from a desired direction, both routes (FIGURE 10–13, EQ 15–16).
 
-    Sliders give heading, pitch (the desired nose direction ``d``, via
-    :func:`direction_from_angles`), roll about the nose, and a position.
-    The desired up is the wings-level up turned by the roll, so it is never
-    parallel to ``d`` and no slider position is singular for route (b).
+    Sliders give heading and elevation (the desired nose direction ``d``, via
+    :func:`direction_from_angles`), a bank about the nose, and a position.
+    Heading/elevation/bank are *not* notebook 00's yaw/pitch/roll about fixed
+    world axes: the elevation is nose-up positive (00's pitch is nose-down
+    positive) and the bank turns about the nose, wherever it points. The
+    desired up is the wings-level up banked about the nose (right-hand rule
+    about ``d``), so it is never parallel to ``d`` and no slider position is
+    singular for route (b).
 
     - route (a), ``projections``: :func:`~graphics_transforms.placement.align_rotations_from_projections`
       — the FIGURE 11 angle about x, the FIGURE 12 angle about y, and the
-      third rotation about the nose that sets the up;
+      third rotation about the nose, ``z_angle`` (γ), that sets the up;
     - route (b), ``axes``: :func:`~graphics_transforms.placement.frame_from_direction`
       — the unit axes into the columns (EQ 16).
 
-    The roll slider and route (a)'s third rotation γ are different angles:
-    the roll is measured from wings level, γ from wherever the two projection
-    rotations left the wings; ``γ = level_gamma + roll`` (wrapped), and
+    The bank slider and route (a)'s ``z_angle`` γ are different angles: the
+    bank is measured from wings level, γ from wherever the two projection
+    rotations left the wings; ``γ = level_gamma + bank`` (wrapped), and
     :meth:`angles_lines` prints both.
 
     ``difference`` is ``max |M_a − M_b|`` (zero up to rounding). A nose along
     ±x has no y-z projection (FIGURE 11's angle is undefined); route (a) then
-    takes that angle as 0 and ``note`` says so. A nose along ±y (pitch ±90°)
-    is parallel to the usual up hint +y, route (b)'s singular case:
+    takes that angle as 0 and ``note`` says so. A nose along ±y (elevation
+    ±90°) is parallel to the usual up hint +y, route (b)'s singular case:
     ``up_note`` says so (the up used comes from the heading, so nothing fails).
     """
 
-    def __init__(self, heading=np.radians(40), pitch=np.radians(25), roll=0.0, position=(1.0, 0.5, 0.0)):
-        self.heading, self.pitch, self.roll = 0.0, 0.0, 0.0
+    def __init__(self, heading=np.radians(40), elevation=np.radians(25), bank=0.0,
+                 position=(1.0, 0.5, 0.0)):
+        self.heading, self.elevation, self.bank = 0.0, 0.0, 0.0
         self.position = np.asarray(position, dtype=float)
-        self.set(heading=heading, pitch=pitch, roll=roll)
+        self.set(heading=heading, elevation=elevation, bank=bank)
 
-    def set(self, heading=None, pitch=None, roll=None, x=None, y=None, z=None) -> None:
+    def set(self, heading=None, elevation=None, bank=None, x=None, y=None, z=None) -> None:
         if heading is not None:
             self.heading = float(heading)
-        if pitch is not None:
-            self.pitch = float(pitch)
-        if roll is not None:
-            self.roll = float(roll)
+        if elevation is not None:
+            self.elevation = float(elevation)
+        if bank is not None:
+            self.bank = float(bank)
         for i, v in enumerate((x, y, z)):
             if v is not None:
                 self.position = self.position.copy()
                 self.position[i] = float(v)
-        d = direction_from_angles(self.heading, self.pitch)
-        up0 = level_up(self.heading, self.pitch)
-        # roll the level up about the nose (right-hand rule about d)
-        up = np.cos(self.roll) * up0 + np.sin(self.roll) * np.cross(d, up0)
+        d = direction_from_angles(self.heading, self.elevation)
+        up0 = level_up(self.heading, self.elevation)
+        # bank the level up about the nose (right-hand rule about d)
+        up = np.cos(self.bank) * up0 + np.sin(self.bank) * np.cross(d, up0)
         self.direction, self.up = d, up
         self.route_a = _pl.align_rotations_from_projections(
             d, up=up, position=self.position, allow_degenerate=True)
@@ -406,11 +415,11 @@ class PlacementController:
                      "point, so the x angle is undefined; taken as 0" if r < _pl.PARALLEL_SIN else "")
         # route (b)'s singular case (the box in the notebook): a nose along ±y is parallel to
         # the usual up hint, world +y, and up × Z = 0. The desired up used here comes from the
-        # heading (the wings-level up of a pitch just short of ±90°), so M (b) still exists.
+        # heading (the wings-level up of an elevation just short of ±90°), so M (b) still exists.
         self.up_note = ("the nose is along ±y, parallel to the usual up hint +y: up × Z = 0, so "
-                        "+y cannot fix the roll (route (b)'s singular case). Here the up comes "
-                        "from the heading instead: the wings-level up of a pitch just short of "
-                        "±90°" if np.hypot(d[0], d[2]) < _pl.PARALLEL_SIN else "")
+                        "+y cannot fix the bank (route (b)'s singular case). Here the up comes "
+                        "from the heading instead: the wings-level up of an elevation just short "
+                        "of ±90°" if np.hypot(d[0], d[2]) < _pl.PARALLEL_SIN else "")
         nose_only = _pl.align_rotations_from_projections(d, position=self.position,
                                                          allow_degenerate=True)
         self.nose_only = nose_only.matrix
@@ -438,25 +447,25 @@ class PlacementController:
 
     @property
     def level_gamma(self) -> float:
-        """Route (a)'s third rotation γ for roll 0: the turn about the nose that levels the wings.
+        """Route (a)'s ``z_angle`` γ for bank 0: the turn about the nose that levels the wings.
 
         The two projection rotations leave the aircraft banked by some angle
-        that depends on the heading and pitch; γ undoes that and adds the
-        roll slider's bank: ``γ = level_gamma + roll`` (wrapped to ±180°).
+        that depends on the heading and elevation; γ undoes that and adds the
+        bank slider's angle: ``γ = level_gamma + bank`` (wrapped to ±180°).
         """
-        return float(_wrap(self.route_a.roll - self.roll))
+        return float(_wrap(self.route_a.z_angle - self.bank))
 
     def angles_lines(self) -> list:
         a = self.route_a
         x, y = (np.degrees(v) for v in (a.x_angle, a.y_angle))
         # γ and γ_level as shown: wrapped to (-180°, 180°], so ±180° always prints as 180.00°
         g, g0 = (180.0 if abs(v + 180.0) < 5e-3 else v
-                 for v in (np.degrees(float(_wrap(a.roll))), np.degrees(self.level_gamma)))
-        r = np.degrees(self.roll)
+                 for v in (np.degrees(float(_wrap(a.z_angle))), np.degrees(self.level_gamma)))
+        r = np.degrees(self.bank)
         return [f"x angle (FIGURE 11): {_deg(x)}",
                 f"y angle (FIGURE 12): {_deg(y)}",
-                f"γ, route (a)'s third rotation (about the nose): {_deg(g)}",
-                f"  = {_deg(g0)} that levels the wings + roll slider {_deg(r, 0)}",
+                f"z angle γ (route (a)'s third rotation, about the nose): {_deg(g)}",
+                f"  = {_deg(g0)} that levels the wings + bank {_deg(r, 0)}",
                 f"max |M_a - M_b| = {self.difference:.1e}"]
 
     def angles_text(self) -> str:
@@ -527,16 +536,21 @@ def plot_projections(direction, ax=None):
 
 
 class ConventionsView(_Demo):
-    """Row vs column vectors side by side (EQ 5–7): a toggle and an angle slider, no 3D."""
+    """Row vs column vectors side by side (EQ 5–7): a toggle and an angle slider, no 3D.
 
-    def __init__(self):
+    ``angle_deg`` is the rotation about z the view starts at (notebook 02 starts
+    it at 0, so the committed picture does not answer its question; the
+    reveal button turns it to 90°).
+    """
+
+    def __init__(self, angle_deg: float = 90.0):
         import ipywidgets as W
 
-        self.controller = ConventionsDemo()
+        self.controller = ConventionsDemo(angle=np.radians(angle_deg))
         self.html = W.HTML(self.controller.html())
         mode = W.ToggleButtons(options=ConventionsDemo.MODES, value=ConventionsDemo.MODES[2],
                                style={"button_width": "120px"})
-        angle = _angle("angle z", 90)
+        angle = _angle("angle z", angle_deg)
         self.controls = {"mode": mode, "angle": angle}
 
         def update(change=None):
@@ -750,21 +764,21 @@ class PlacementView(_Demo):
     nose direction d, the purple one its projection onto the y-z plane
     (FIGURE 11, purple square), the cyan one d after the x rotation, lying in
     the x-z plane (FIGURE 12, cyan square). At the position: the aircraft
-    placed by route (a) (the projections plus the roll), and an axes triad
+    placed by route (a) (the projections plus the third rotation), and an axes triad
     that is route (b)'s columns X (red), Y (green), Z (blue) of EQ 16, the
     desired unit coordinate system of FIGURE 13; when the routes agree, Z runs
     out of the nose and Y up the tail fin.
     """
 
-    def __init__(self, heading_deg=40.0, pitch_deg=25.0, roll_deg=0.0, x=2.5):
+    def __init__(self, heading_deg=40.0, elevation_deg=25.0, bank_deg=0.0, x=2.5):
         import ipywidgets as W
         import pyvista as pv
 
         from .live import LiveView
         from .widgets import MatrixDisplay
 
-        self.controller = PlacementController(np.radians(heading_deg), np.radians(pitch_deg),
-                                              np.radians(roll_deg), (x, 0.0, 0.0))
+        self.controller = PlacementController(np.radians(heading_deg), np.radians(elevation_deg),
+                                              np.radians(bank_deg), (x, 0.0, 0.0))
         self.scene, models = _base_scene(azimuth=120.0, elevation=25.0)
         s = self.scene
         s.add_mesh(models.colored(pv.Plane(direction=(1, 0, 0), i_size=4.4, j_size=4.4),
@@ -780,8 +794,8 @@ class PlacementView(_Demo):
                              ("xz", (40, 170, 190))):
             s.add_mesh(models.colored(unit, colour), name=name)
         heading = _angle("heading", heading_deg)
-        pitch = _angle("pitch", pitch_deg, -90, 90)
-        roll = _angle("roll", roll_deg)
+        elevation = _angle("elevation", elevation_deg, -90, 90)
+        bank = _angle("bank", bank_deg)
         px = _slider("position x", x, -1.0, 4.0, 0.1)
         # any orientation is reachable: the aircraft and route (b)'s triad sweep a ball about
         # the position (x at both ends), the FIGURE 11-12 arrows one about the origin
@@ -796,9 +810,9 @@ class PlacementView(_Demo):
         self.matrix_b = MatrixDisplay(label="M (b)", digits=3)
         self.text = W.HTML()
 
-        def update(heading, pitch, roll, x):
+        def update(heading, elevation, bank, x):
             c = self.controller
-            c.set(heading=heading, pitch=pitch, roll=roll, x=x)
+            c.set(heading=heading, elevation=elevation, bank=bank, x=x)
             for name, M in self.pose(c).items():
                 s.set_matrix(name, M)
             for name, (start, vec) in c.arrows().items():
@@ -807,7 +821,7 @@ class PlacementView(_Demo):
             self.matrix_b.matrix = c.route_b
             self.text.value = self.text_html()
 
-        self._finish({"heading": heading, "pitch": pitch, "roll": roll, "x": px}, update,
+        self._finish({"heading": heading, "elevation": elevation, "bank": bank, "x": px}, update,
                      [self.text])
         self.matrix_a.layout.margin = "0 24px 0 0"
         self.panel = _stack_below(self.panel, W.HBox([self.matrix_a, self.matrix_b]))

@@ -127,7 +127,7 @@ def show_note(status, message: str) -> None:
     """Put ``message`` on a ``views.StatusLine`` as a note (amber, no ⚠: not an error).
 
     For slider positions the demo refuses on purpose (near ≥ far, EYE on COI,
-    the camera's gimbal lock): the pictures keep the last valid camera and the
+    a camera frame that is undefined): the pictures keep the last valid camera and the
     line says why.
     """
     import html
