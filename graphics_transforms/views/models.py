@@ -290,3 +290,75 @@ def camera_frustum(eye, coi, fov: float, near: float, far: float, aspect: float 
     poly = pv.PolyData(pts, lines=lines)
     poly.cell_data["rgb"] = np.tile(np.array(_rgb(color), dtype=np.uint8), (poly.n_cells, 1))
     return poly
+
+
+# --------------------------------------------------------------------------- notebook 04
+
+
+def gimbal_ring(radius: float = 1.5, pin_to: float | None = None, tube: float = 0.05,
+                color="x") -> pv.PolyData:
+    """One ring of a physical gimbal (FIGURE 21-22), in a canonical pose.
+
+    A torus of ``radius`` in the object's x-y plane that turns about its own
+    **x** axis: two pins (cylinders, same colour) run along ±x from the ring
+    out to ``pin_to`` (the next outer ring, or the stand), where the ring is
+    hinged. Place it with a matrix whose first column is the ring's pivot
+    axis and whose second is the other axis in the ring's plane (see
+    :mod:`graphics_transforms.views.gimbal`). ``color``: a name of
+    :data:`COLORS` or an (r, g, b).
+    """
+    radius, tube = float(radius), float(tube)
+    pin_to = radius + 0.3 if pin_to is None else float(pin_to)
+    if not (np.isfinite(radius) and np.isfinite(tube) and np.isfinite(pin_to)) \
+            or tube <= 0 or radius <= 2 * tube or pin_to <= radius:
+        raise ValueError(f"expected 0 < 2·tube < radius < pin_to, got tube={tube!r}, "
+                         f"radius={radius!r}, pin_to={pin_to!r}")
+    ring = pv.ParametricTorus(ringradius=radius, crosssectionradius=tube, u_res=56, v_res=8,
+                              w_res=2)  # in the xy plane, symmetry axis z
+    parts = [colored(ring, color)]
+    length = pin_to - radius + tube
+    for sign in (1.0, -1.0):
+        centre = (sign * (radius + length / 2 - tube / 2), 0.0, 0.0)
+        parts.append(colored(pv.Cylinder(center=centre, direction=(1, 0, 0), radius=0.55 * tube,
+                                         height=length, resolution=16), color))
+        parts.append(colored(pv.Sphere(radius=1.5 * tube, center=(sign * radius, 0.0, 0.0),
+                                       theta_resolution=12, phi_resolution=8), color))
+    return _merge(parts)
+
+
+def gimbal_stand(radius: float = 2.1, tube: float = 0.05) -> pv.PolyData:
+    """The fixed cradle of a gimbal: a grey half-ring below, bearings at ±x, a foot (FIGURE 21).
+
+    Canonical pose: the outer ring's pivot axis is x; the half-ring runs in the
+    x-y plane through −y, from (radius, 0, 0) to (−radius, 0, 0).
+    """
+    radius, tube = float(radius), float(tube)
+    if not (np.isfinite(radius) and np.isfinite(tube)) or tube <= 0 or radius <= 2 * tube:
+        raise ValueError(f"expected 0 < 2·tube < radius, got tube={tube!r}, radius={radius!r}")
+    grey = (150, 150, 158)
+    t = np.linspace(0.0, np.pi, 49)
+    arc = pv.Spline(np.c_[radius * np.cos(t), -radius * np.sin(t), np.zeros_like(t)], 48)
+    parts = [colored(arc.tube(radius=tube, n_sides=10), grey)]
+    for sign in (1.0, -1.0):
+        parts.append(colored(pv.Cylinder(center=(sign * radius, 0, 0), direction=(1, 0, 0),
+                                         radius=2.2 * tube, height=4 * tube, resolution=20), grey))
+    parts.append(colored(pv.Box(bounds=(-0.45 * radius, 0.45 * radius, -radius - 3 * tube,
+                                        -radius - tube, -0.2 * radius, 0.2 * radius)), grey))
+    return _merge(parts)
+
+
+def unit_disc(color="arrow", n: int = 48) -> pv.PolyData:
+    """A flat disc of radius 1 in the x-y plane (scale it into an ellipse with a matrix)."""
+    d = pv.Disc(inner=0.0, outer=1.0, normal=(0, 0, 1), r_res=1, c_res=int(n))
+    return colored(d, color)
+
+
+def unit_circle(color="arrow", n: int = 96) -> pv.PolyData:
+    """A closed polyline: the unit circle in the x-y plane (an ellipse's outline under a matrix)."""
+    t = np.linspace(0.0, 2 * np.pi, int(n) + 1)
+    line = pv.lines_from_points(np.c_[np.cos(t), np.sin(t), np.zeros_like(t)])
+    line.cell_data["rgb"] = np.tile(np.array(_rgb(color), dtype=np.uint8), (line.n_cells, 1))
+    return line
+
+
+__all__ += ["gimbal_ring", "gimbal_stand", "unit_disc", "unit_circle"]

@@ -1,0 +1,605 @@
+"""Notebook 04 (fixed angles, Euler angles, gimbal lock): controllers, live demos, checkers, notebook.
+
+scipy is the oracle for the math (``Rotation.from_euler`` for every convention, ``Slerp``
+for the single rotation of FIGURE 23). The demos are driven as a reader drives them, by
+setting each widget's ``.value`` across its whole range (ends, steps, exactly ±90°, t = 0
+and t = 1), asserting that no callback failed, no NaN reached the scene, and the frame
+keeps every actor in the image.
+"""
+
+import itertools
+import json
+import re
+import warnings
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation, Slerp
+
+import graphics_transforms as gt
+from graphics_transforms import views
+
+views.setup()
+
+from graphics_transforms.exercises import gimbal as ex  # noqa: E402
+from graphics_transforms.views import gimbal as g  # noqa: E402
+from graphics_transforms.views.demo import projected_points  # noqa: E402
+from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
+from nbexec import kernel_namespace
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOK = ROOT / "notebooks" / "04_gimbal_lock.ipynb"
+ALL_SEQUENCES = [s for seq in gt.AXIS_SEQUENCES for s in (seq, seq.upper())]
+r = np.radians
+
+
+# --------------------------------------------------------------------------- FIGURE 19
+
+
+@pytest.mark.parametrize("t", [0.0, 0.1, 0.25, 0.5, 0.7, 1.0])
+def test_matrix_lerp_is_the_entrywise_blend_with_its_det_and_singular_values(t):
+    c = g.MatrixLerpController(t)
+    A = Rotation.from_euler("y", 90, degrees=True).as_matrix()
+    B = Rotation.from_euler("y", -90, degrees=True).as_matrix()
+    np.testing.assert_allclose(c.matrix[:3, :3], (1 - t) * A + t * B, atol=1e-12)
+    assert c.det == pytest.approx((1 - 2 * t) ** 2, abs=1e-12)
+    np.testing.assert_allclose(c.singular_values, [1, abs(1 - 2 * t), abs(1 - 2 * t)], atol=1e-12)
+    S = c.scene_matrix[:3, :3]
+    assert np.all(np.isfinite(S)) and np.linalg.svd(S, compute_uv=False).min() >= c.FLOOR - 1e-12
+    assert bool(c.note) == (t == 0.5)
+
+
+def test_matrix_lerp_halfway_is_figure_19c():
+    c = g.MatrixLerpController(0.5)
+    np.testing.assert_allclose(c.matrix[:3, :3], np.diag([0, 1, 0]), atol=1e-15)
+    assert "singular" in c.note
+    with pytest.raises(ValueError, match="expected a finite t"):
+        c.set(np.nan)
+
+
+# --------------------------------------------------------------------------- the gimbal
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_gimbal_controller_matches_scipy_and_its_rings_hinge_on_the_jacobian(seq):
+    rng = np.random.default_rng(3)
+    for a in rng.uniform(-np.pi, np.pi, (6, 3)):
+        c = g.GimbalController(seq, a)
+        np.testing.assert_allclose(c.R, Rotation.from_euler(seq, a).as_matrix(), atol=1e-12)
+        rings = c.ring_matrices()
+        layout = g.ring_layout(seq)
+        for n, (idx, _, _) in enumerate(layout):
+            M = rings[f"ring{n}"]
+            np.testing.assert_allclose(M[:3, :3] @ M[:3, :3].T, np.eye(3), atol=1e-12)
+            assert np.linalg.det(M[:3, :3]) == pytest.approx(1.0)
+            # the canonical ring hinges on its x axis: that axis is J's column for its angle
+            np.testing.assert_allclose(M[:3, 0], c.J[:, idx], atol=1e-12)
+        # the inner ring carries the object: same rotation up to its fixed base
+        base = np.linalg.inv(c.matrix) @ rings["ring2"]
+        np.testing.assert_allclose(base, g._base(layout[2][1], layout[2][2]), atol=1e-12)
+        # ring n+1 hinges on an axis lying in ring n's plane (it is mounted on it)
+        for n in range(2):
+            normal = rings[f"ring{n}"][:3, 2]
+            assert abs(normal @ rings[f"ring{n + 1}"][:3, 0]) < 1e-12
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_at_lock_two_rings_share_a_plane_and_two_hinges_share_a_line(seq):
+    for middle in gt.lock_middle_angles(seq):
+        c = g.GimbalController(seq, [0.4, middle, -1.1])
+        rings = c.ring_matrices()
+        assert c.locked and c.gauge < 1e-7
+        assert abs(abs(rings["ring0"][:3, 0] @ rings["ring2"][:3, 0]) - 1) < 1e-12
+        assert abs(abs(rings["ring0"][:3, 2] @ rings["ring1"][:3, 2]) - 1) < 1e-12
+        assert "gimbal lock" in c.note and "matters" in c.note
+        assert np.abs(c.J.T @ c.hardest).max() < 1e-9  # no angle rate gives this turn
+
+
+def test_lock_note_names_the_difference_at_plus_90_and_the_sum_at_minus_90():
+    c = g.GimbalController("xyz", r([20, 90, 50]))
+    assert c.combination == ("z − x", pytest.approx(30.0))
+    assert "only z − x = 30.0° matters" in c.note and "about world z" in c.note
+    lost = Rotation.from_euler("z", 50, degrees=True).apply([1, 0, 0])  # Rz(z)·x
+    np.testing.assert_allclose(abs(c.hardest @ lost), 1, atol=1e-12)
+    assert "turns the object about (0.64, 0.77, 0)" in c.note
+    assert "about world x" in g.GimbalController("xyz", r([20, 90, 0])).note
+    c.set(b=r(-90))
+    assert c.combination[0] == "z + x" and c.combination[1] == pytest.approx(70.0)
+    assert "z + x = 70.0°" in c.note
+    c.set(b=r(89))
+    assert not c.locked and c.note == ""
+    with pytest.raises(ValueError, match="expected finite angles"):
+        c.set(a=np.inf)
+    with pytest.raises(ValueError, match="expected an axis order"):
+        c.set(seq="xxz")
+
+
+def _numeric_point_jacobian(seq, a, p, h=1e-6):
+    cols = []
+    for n in range(3):
+        d = np.zeros(3)
+        d[n] = h
+        cols.append((gt.matrix_from_angles(a + d, seq) @ p - gt.matrix_from_angles(a - d, seq) @ p)
+                    / (2 * h))
+    return np.stack(cols, axis=-1)
+
+
+@pytest.mark.parametrize("angles_deg", [(0, 0, 0), (0, 90, 0), (90, 90, 0), (30, 45, -60),
+                                        (-170, -90, 120)])
+def test_tip_ellipses_are_the_velocities_angle_rates_give(angles_deg):
+    c = g.GimbalController("xyz", r(angles_deg))
+    for p, _ in g.TIPS.values():
+        where, u, v = c.tip_ellipse(p)
+        np.testing.assert_allclose(where, c.R @ p, atol=1e-12)
+        sv = np.linalg.svd(_numeric_point_jacobian("xyz", r(np.array(angles_deg, float)), p),
+                           compute_uv=False)
+        np.testing.assert_allclose([np.linalg.norm(u), np.linalg.norm(v)], sv[:2], atol=1e-7)
+        np.testing.assert_allclose(c.tip_semi_axes(p), sv[:2], atol=1e-7)
+
+
+def test_at_figure_21_the_wing_tip_loses_a_direction_and_the_nose_does_not():
+    c = g.GimbalController("xyz", r([0, 90, 0]))
+    nose, wing = (c.tip_semi_axes(p) for p, _ in g.TIPS.values())
+    assert nose.min() > 1.0 and wing[1] < 1e-12 < wing[0]
+    c.set(a=r(90))  # x = 90° as well: now the nose points along -y and loses a direction
+    nose = c.tip_semi_axes(g.TIPS["nose"][0])
+    assert nose[1] < 1e-12
+    c.set(0, 0, 0)
+    assert all(c.tip_semi_axes(p).min() > 1.0 for p, _ in g.TIPS.values())
+
+
+def test_ring_layout_and_labels():
+    assert g.ring_layout("xyz") == [(2, 2, 1), (1, 1, 0), (0, 0, 2)]  # outer z, middle y, inner x
+    assert g.ring_layout("XYZ") == [(0, 0, 1), (1, 1, 2), (2, 2, 0)]
+    assert g.ring_layout("zxz")[2][2] == 1  # proper Euler: the inner plane uses the unused axis
+    assert g.angle_labels("ZXZ") == ["z", "x′", "z″"] and g.angle_labels("zxz") == ["z", "x", "z"]
+    assert "R = Rz(c)·Ry(b)·Rx(a)" in g.sequence_formula("xyz")
+    assert "R = Rx(a)·Ry(b)·Rz(c)" in g.sequence_formula("XYZ") and "moved" in g.sequence_formula("XYZ")
+
+
+# --------------------------------------------------------------------------- FIGURE 23 / 24
+
+
+def test_interpolation_ends_and_single_rotation_against_scipy_slerp():
+    c = g.InterpolationController()
+    t = np.linspace(0, 1, 21)
+    R0, R1 = (Rotation.from_euler("xyz", p, degrees=True) for p in g.FIGURE23_POSES_DEG)
+    np.testing.assert_allclose(c.R_angles(0.0), R0.as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(c.R_angles(1.0), R1.as_matrix(), atol=1e-12)
+    slerp = Slerp([0, 1], Rotation.concatenate([R0, R1]))
+    np.testing.assert_allclose(c.R_single(t), slerp(t).as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(c.axis, [1, 0, 0], atol=1e-12)
+    assert np.degrees(c.theta) == pytest.approx(45.0)
+    off_a, off_s = c.nose_off(t)
+    np.testing.assert_allclose(off_s, 0, atol=1e-6)
+    # the oracle: scipy's matrices of the blended angles, nose = third column
+    blend = Rotation.from_euler("xyz", (1 - t)[:, None] * [0, 90, 0] + t[:, None] * [90, 45, 90],
+                                degrees=True).as_matrix()[:, :, 2]
+    np.testing.assert_allclose(off_a, np.degrees(np.arccos(np.clip(blend[:, 0], -1, 1))), atol=1e-6)
+    c.set(0.5)
+    assert 15.5 < c.off_angles < 16.2 and c.off_single < 1e-6  # GUIDE §2: about 16° at t = 0.5
+    np.testing.assert_allclose(np.degrees(c.angles), [45, 67.5, 45])
+
+
+@pytest.mark.parametrize("step", [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0])
+def test_euler_and_reversed_fixed_play_different_paths_to_one_pose(step):
+    a, b, cc = r([40, 30, 60])
+    c = g.EulerFixedController(a, b, cc, step=step)
+    f1, f2, f3 = (float(np.clip(step - k, 0, 1)) for k in range(3))
+    np.testing.assert_allclose(c.euler, Rotation.from_euler("XYZ", [a * f1, b * f2, cc * f3])
+                               .as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(c.fixed, Rotation.from_euler("zyx", [cc * f1, b * f2, a * f3])
+                               .as_matrix(), atol=1e-12)
+    if step in (0.0, 3.0):
+        assert c.difference < 1e-12
+    else:
+        assert c.difference > 1e-2
+    assert c.stage_text() == ("all three rotations done" if step == 3.0 else c.stage_text())
+    assert ("done" in c.stage_text()) == (step == 3.0)
+
+
+# --------------------------------------------------------------------------- SVG
+
+
+def test_svg_plots_are_well_formed_and_deterministic():
+    plots = [g.MatrixLerpController(0.3).plot_svg(), g.InterpolationController(t=0.4).plot_svg(),
+             g.GimbalView(0, 90, 0).gauge_svg()]
+    for svg in plots:
+        root = ET.fromstring(svg)  # a malformed attribute would hide the legend in a browser
+        assert root.tag.endswith("svg")
+        labels = [t.text for t in root.iter() if t.tag.endswith("text")]
+        assert all(labels)
+    assert "det J" in [t.text for t in ET.fromstring(plots[2]).iter() if t.tag.endswith("text")]
+    assert g.MatrixLerpController(0.3).plot_svg() == plots[0]
+
+
+# --------------------------------------------------------------------------- live demos
+
+
+def _values(w, n=9):
+    if hasattr(w, "options") and not hasattr(w, "min"):
+        return list(w.options)
+    if isinstance(w.value, bool):
+        return [False, True]
+    vals = list(np.linspace(w.min, w.max, n)) + [w.min, w.max]
+    vals += [v for v in (0.0, -90.0, 90.0, 89.0, 1e-3, 0.5, 1.0) if w.min <= v <= w.max]
+    return vals
+
+
+def _assert_clean(demo, errors_before, where=""):
+    new = views.ERRORS[errors_before:]
+    assert not new, f"callbacks failed {where}: {new[:3]}"
+    assert not demo.view.status.is_error, demo.view.status.message
+    for name, M in demo.scene.matrices.items():
+        assert np.all(np.isfinite(M)), f"{name} {where}"
+        np.testing.assert_allclose(demo.scene.matrix(name), M)
+    text = json.dumps([getattr(w, "value", "") for w in _widgets(demo)], default=str)
+    assert not re.search(r"\bnan\b|\binf\b", text, re.IGNORECASE), where
+
+
+def _widgets(demo):
+    out = []
+    for name in ("matrices", "plot", "text", "matrix"):
+        if hasattr(demo, name):
+            out.append(getattr(demo, name))
+    return out
+
+
+VIEWS = [g.MatrixLerpView, g.FixedAnglesView, g.GimbalView, g.TipsView, g.InterpolationView,
+         g.EulerFixedView, g.ConventionsView]
+
+
+@pytest.mark.parametrize("cls", VIEWS)
+def test_sweep_every_control_over_its_range(cls):
+    demo = cls()
+    n0 = len(views.ERRORS)
+    for name, w in demo.controls.items():
+        start = w.value
+        for v in _values(w):
+            w.value = v
+            _assert_clean(demo, n0, f"{name} = {v}")
+        w.value = start
+    assert demo.scene.frame().astype(float).std() > 5  # not a blank frame
+
+
+def test_conventions_view_every_order_and_kind_at_the_lock():
+    demo = g.ConventionsView()
+    n0 = len(views.ERRORS)
+    for order, kind in itertools.product(gt.AXIS_SEQUENCES, g.ConventionsView.KINDS):
+        demo.controls["order"].value, demo.controls["kind"].value = order, kind
+        seq = order.upper() if kind == "Euler" else order
+        assert demo.controller.seq == seq
+        for middle in np.degrees(gt.lock_middle_angles(seq)):
+            demo.controls["b"].value = middle
+            _assert_clean(demo, n0, f"{seq} middle {middle}")
+            assert demo.controller.locked and "gimbal lock" in demo.text.value
+            np.testing.assert_allclose(demo.controller.R, Rotation.from_euler(
+                seq, r([demo.controls[k].value for k in "abc"])).as_matrix(), atol=1e-12)
+        labels = g.angle_labels(seq)
+        assert demo.controls["b"].description.startswith(f"2nd: {labels[1]}")
+        # each ring in the colour of the axis it turns about
+        for n, (_, pivot, _) in enumerate(g.ring_layout(seq)):
+            rgb = demo.scene.meshes[f"ring{n}"].cell_data["rgb"]
+            assert (rgb == g._AXIS_COLOURS[pivot]).all()
+        assert "same pose" in demo.text.value and "0.0e+00" in demo.text.value
+        demo.controls["b"].value = 50
+
+
+def test_gimbal_view_at_the_poses_of_the_issue():
+    demo = g.GimbalView()
+    y = demo.controls["y"]
+    for value, locked in ((0, False), (89, False), (90, True), (-90, True)):
+        y.value = value
+        c = demo.controller
+        assert c.locked == locked
+        assert c.gauge == pytest.approx(np.sqrt(1 - abs(np.sin(r(value)))), abs=1e-12)
+        if locked:
+            assert "lie on one line" in demo.text.value and "matters" in demo.text.value
+            # the x and z arrows on one line
+            a0, a2 = demo.scene.matrices["rate0"][:3, 2], demo.scene.matrices["rate2"][:3, 2]
+            assert abs(abs(a0 @ a2) / np.linalg.norm(a0) / np.linalg.norm(a2) - 1) < 1e-9
+        else:
+            assert "gimbal lock" not in demo.text.value
+        assert f"gauge = {g._fmt(c.gauge)}" in demo.text.value
+        assert "<svg" in demo.plot.value
+
+
+def test_tips_view_reports_the_lost_direction():
+    demo = g.TipsView()
+    assert demo.text.value.count("both directions") == 2
+    demo.controls["y"].value = 90
+    assert "left wing tip: <b>one line only</b>" in demo.text.value
+    assert "nose: both directions" in demo.text.value and "lost turn: about world x" in demo.text.value
+    assert demo.scene.actors["hardest"].GetVisibility()
+    demo.controls["x"].value = 90
+    assert "nose: <b>one line only</b>" in demo.text.value
+
+
+def test_main_slider_is_the_gimbal_views_middle_angle_and_moves_the_frame():
+    demo = g.GimbalView()
+    main = [k for k, w in demo.controls.items() if MAIN_SLIDER_CLASS in w._dom_classes]
+    assert main == ["y"]
+    before = demo.view.image.value
+    demo.controls["y"].value = 30
+    assert demo.view.image.value != before
+    assert not [w for w in g.GimbalView(main=False).controls.values()
+                if MAIN_SLIDER_CLASS in w._dom_classes]
+    for cls in VIEWS:
+        if cls is not g.GimbalView:
+            assert not [w for w in cls().controls.values()
+                        if MAIN_SLIDER_CLASS in getattr(w, "_dom_classes", ())], cls
+
+
+def test_static_fallback_has_the_picture_the_controls_and_the_plots():
+    for cls in VIEWS:
+        bundle = cls()._repr_mimebundle_()
+        assert "image/png" in bundle and bundle["text/plain"].startswith("[3D view 480×360")
+        assert "data:image/png;base64," in bundle["text/html"]
+    html = g.GimbalView(0, 90, 0)._repr_mimebundle_()["text/html"]
+    assert "<svg" in html and "y · yaw" in html and "gimbal lock" in html
+    html = g.MatrixLerpView(0.5)._repr_mimebundle_()["text/html"]
+    assert "M(t)" in html and "singular" in html
+
+
+def test_views_start_where_told():
+    demo = g.FixedAnglesView(10, 20, 30)
+    np.testing.assert_allclose(demo.scene.matrices["plane"][:3, :3],
+                               Rotation.from_euler("xyz", [10, 20, 30], degrees=True).as_matrix(),
+                               atol=1e-12)
+    demo.controls["steps"].value = True
+    np.testing.assert_allclose(demo.scene.matrices["step2"][:3, :3],
+                               Rotation.from_euler("xyz", [10, 20, 0], degrees=True).as_matrix(),
+                               atol=1e-12)
+    demo = g.InterpolationView(t=1.0)
+    np.testing.assert_allclose(demo.scene.matrices["plane_angles"][:3, :3],
+                               demo.controller.R1, atol=1e-12)
+    with pytest.raises(ValueError, match="expected kind"):
+        g.ConventionsView(kind="both")
+    with pytest.raises(ValueError, match="expected an order"):
+        g.ConventionsView(order="xyy")
+
+
+# --------------------------------------------------------------------------- framing
+
+
+def _assert_in_image(demo, where):
+    demo.scene.frame()
+    w, h = demo.scene.size
+    for name, actor in demo.scene.actors.items():
+        if not actor.GetVisibility():
+            continue
+        xy = projected_points(demo.scene, name)
+        ok = (xy[:, 0] >= 0) & (xy[:, 0] <= w) & (xy[:, 1] >= 0) & (xy[:, 1] <= h)
+        assert ok.all(), (f"{type(demo).__name__} {where}: {name!r} leaves the image, x in "
+                          f"[{xy[:, 0].min():.0f}, {xy[:, 0].max():.0f}], y in "
+                          f"[{xy[:, 1].min():.0f}, {xy[:, 1].max():.0f}]")
+
+
+@pytest.mark.parametrize("cls", VIEWS)
+def test_every_slider_end_stays_in_the_image(cls):
+    demo = cls()
+    for name, w in demo.controls.items():
+        if not hasattr(w, "min"):
+            continue
+        start = w.value
+        for v in (w.min, w.max, *(x for x in (-90.0, 90.0) if w.min <= x <= w.max)):
+            w.value = v
+            _assert_in_image(demo, f"{name} = {v}")
+        w.value = start
+
+
+def test_gimbal_and_tips_stay_in_the_image_over_a_grid_of_poses():
+    for cls in (g.GimbalView, g.TipsView):
+        demo = cls()
+        for x, y, z in itertools.product((-180, -90, 0, 90, 180), (-180, -90, 0, 45, 90),
+                                         (-180, 0, 90)):
+            demo.controls["x"].value, demo.controls["y"].value, demo.controls["z"].value = x, y, z
+            _assert_in_image(demo, f"({x}, {y}, {z})")
+
+
+# --------------------------------------------------------------------------- checkers
+
+
+def _quiet(fn, *args):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a checker that warns would write to a grade cell's stderr
+        return fn(*args)
+
+
+def test_check_ex1_names_the_mistakes():
+    good = _quiet(ex.check_ex1, r([20, 90, 50]), r([-40, 90, -10]))
+    assert good and "z − x = 30.00°" in good.message
+    cases = [
+        (([20, 90, 50], r([0, 90, 30])), "degrees passed as radians"),
+        ((r([20, 80, 50]), r([0, 90, 30])), "not gimbal lock"),
+        ((r([20, -90, 50]), r([0, 90, 30])), "also a lock, but another orientation"),
+        ((r([0, 90, 30]), r([10, 90, 20])), "keeps z + x"),
+        ((r([0, 90, 30]), r([10, 90, 70])), "only z − x matters"),
+        ((r([0, 90, 30]), r([0, 90, 30])), "the same triple"),
+        ((r([0, 90, 30]), r([360, 90, 390])), "whole turns"),
+        ((None, r([0, 90, 30])), "no triple_a yet"),
+        ((r([0, 90, 30]), "thirty"), "three numbers"),
+        ((r([0, 90, 30]), [np.nan, 1, 2]), "NaN"),
+        ((r([0, 90, 30]), [[1, 2, 3]]), "shape (1, 3)"),
+    ]
+    for args, message in cases:
+        fb = _quiet(ex.check_ex1, *args)
+        assert not fb and message in fb.message, (args, fb.message)
+
+
+def _ex2_parts():
+    a, b, c = r(ex.EX2_ANGLES_DEG)
+    Rx, Ry, Rz = (Rotation.from_euler(k, v).as_matrix() for k, v in zip("xyz", (a, b, c)))
+    y1 = Rx[:, 1]
+    m18 = gt.matrix_from_axis_angle(y1, b) @ Rx
+    m19 = gt.matrix_from_axis_angle(m18[:, 2], c) @ m18
+    return a, b, c, Rx, Ry, Rz, m18, m19
+
+
+def test_check_ex2_accepts_the_identity_and_names_the_printed_equations():
+    a, b, c, Rx, Ry, Rz, m18, m19 = _ex2_parts()
+    assert _quiet(ex.check_ex2a, m18, Rx @ Ry)
+    assert _quiet(ex.check_ex2a, gt.rotate_x(a) @ gt.rotate_y(b), gt.rotate_x(a) @ gt.rotate_y(b))
+    assert "EQ 18 as printed" in _quiet(ex.check_ex2a, m18, Ry @ Rx).message
+    assert "world y axis" in _quiet(ex.check_ex2a, Ry @ Rx, Rx @ Ry).message
+    y_first = Rx @ gt.matrix_from_axis_angle(Rx[:, 1], b)
+    assert "turn about y′ first" in _quiet(ex.check_ex2a, y_first, Rx @ Ry).message
+    assert "transpose" in _quiet(ex.check_ex2a, m18, (Rx @ Ry).T).message
+    assert "3x3" in _quiet(ex.check_ex2a, np.eye(2), Rx @ Ry).message
+    assert "translation" in _quiet(ex.check_ex2a, gt.translate(1, 0, 0), Rx @ Ry).message
+    assert _quiet(ex.check_ex2b, m19, Rx @ Ry @ Rz)
+    assert "same* order" in _quiet(ex.check_ex2b, m19, Rz @ Ry @ Rx).message
+    printed = Rx @ Ry @ Rz @ Rotation.from_euler("y", -a).as_matrix() \
+        @ Rotation.from_euler("x", -b).as_matrix() @ Ry @ Rx
+    assert "middle term as printed" in _quiet(ex.check_ex2b, m19, printed).message
+    assert "world axes" in _quiet(ex.check_ex2b, Rz @ Ry @ Rx, Rx @ Ry @ Rz).message
+    z1 = gt.matrix_from_axis_angle(Rx[:, 2], c) @ m18
+    assert "z′ = Rx(α)·ẑ" in _quiet(ex.check_ex2b, z1, Rx @ Ry @ Rz).message
+    assert "None" in _quiet(ex.check_ex2b, None, None).message
+
+
+def test_check_ex3_accepts_every_triple_that_reproduces_the_matrix():
+    M = ex.ex3_matrix()
+    assert np.abs(np.cos(np.arcsin(-M[2, 0]))) < 1e-6  # inside the package's lock band
+    y = np.arctan2(-M[2, 0], np.hypot(M[0, 0], M[1, 0]))
+    for x in (0.0, 0.4, -2.0):  # any split of z - x = 45°
+        fb = _quiet(ex.check_ex3a, [x, y, x + r(45)])
+        assert fb, fb.message
+    angles, locked = gt.fixed_angles_from_matrix(M, return_lock=True)
+    assert locked and _quiet(ex.check_ex3a, angles)
+    cases = [
+        (np.degrees(angles), "degrees passed as radians"),
+        (gt.euler_angles_from_matrix(M, return_lock=True)[0], "Euler angles"),
+        (r([70, 90, 25]), "swapped"),
+        (r([25, -90, 70]), "wrong sign"),
+        (r([10, 90, 35]), "kept z + x"),
+        (r([0, 90, 50]), "does not match"),
+        (r([0, 60, 45]), "just short of 90°"),
+        ("abc", "three numbers"),
+    ]
+    for answer, message in cases:
+        fb = _quiet(ex.check_ex3a, answer)
+        assert not fb and message in fb.message, (answer, fb.message)
+    assert _quiet(ex.check_ex3b, r(45)) and _quiet(ex.check_ex3b, r(45 - 360))
+    for answer, message in ((45, "degrees"), (r(-45), "x − z"), (r(95), "z + x"),
+                            (r(25), "single angle"), (r(10), "not the combination"),
+                            (None, "no phi"), ("x", "one number"), (np.inf, "NaN")):
+        fb = _quiet(ex.check_ex3b, answer)
+        assert not fb and message in fb.message, (answer, fb.message)
+
+
+def test_check_ex4_is_the_reverse_order():
+    assert _quiet(ex.check_ex4, r([30, 20, 10]))
+    assert "reverse order" in _quiet(ex.check_ex4, r([10, 20, 30])).message
+    assert "degrees" in _quiet(ex.check_ex4, [30, 20, 10]).message
+    assert "not quite" in _quiet(ex.check_ex4, r([1, 2, 3])).message
+    # the oracle: scipy's intrinsic 'ZYX' of the same rotation also passes
+    zyx = Rotation.from_euler("xyz", ex.EX4_FIXED_DEG, degrees=True).as_euler("ZYX")
+    assert _quiet(ex.check_ex4, zyx)
+
+
+def test_checker_data_cannot_be_changed_by_a_student():
+    M = ex.ex3_matrix()
+    M[:] = 0
+    assert _quiet(ex.check_ex3a, gt.fixed_angles_from_matrix(ex.ex3_matrix(), return_lock=True)[0])
+
+
+# --------------------------------------------------------------------------- the notebook
+
+
+def _nb():
+    return json.loads(NOTEBOOK.read_text())
+
+
+def _sources(nb, kind=None):
+    return ["".join(c["source"]) for c in nb["cells"] if kind is None or c["cell_type"] == kind]
+
+
+def test_notebook_is_small_clean_and_machine_independent():
+    text = NOTEBOOK.read_text()
+    assert NOTEBOOK.stat().st_size <= 1.5e6
+    assert "widgets" not in _nb()["metadata"]
+    assert "application/vnd.jupyter.widget" not in text
+    assert not re.search(r"/work/|/tmp/|/home/|/root/", text)
+    assert _nb()["metadata"]["kernelspec"]["name"] == "python3"
+
+
+def test_notebook_has_the_parts_every_topic_notebook_has():
+    nb = _nb()
+    md = "\n".join(_sources(nb, "markdown"))
+    code = "\n".join(_sources(nb, "code"))
+    assert "Learning goals" in md and "minutes" in md
+    for link in ("03_incremental_rotation.ipynb", "00_start_here.ipynb", "05_quaternion_slerp.ipynb"):
+        assert link in md, link
+    for cite in ("FIGURE 19", "FIGURE 20", "FIGURE 21", "FIGURE 22", "FIGURE 23", "FIGURE 24",
+                 "EQ 18", "EQ 19"):
+        assert cite in md, cite
+    boxes = [s for s in _sources(nb, "markdown") if "> **⚠" in s]
+    joined = "\n".join(boxes)
+    for topic in ("FIGURE 19", "FIGURE 23", "EQ 18–19"):
+        assert topic in joined, topic
+    assert code.count("views.reveal(") >= 2
+    assert "What we learned" in md and "References" in md
+    # every live view of the module is shown
+    for cls in ("MatrixLerpView", "FixedAnglesView", "GimbalView", "TipsView",
+                "InterpolationView", "EulerFixedView", "ConventionsView"):
+        assert f"nb04.{cls}(" in code, cls
+
+
+def test_predictions_are_not_answered_in_committed_output():
+    nb = _nb()
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] == "code" and "views.reveal(" in "".join(cell["source"]):
+            for out in cell.get("outputs", []):
+                assert "click it in JupyterLab to reveal" in "".join(out["data"]["text/plain"])
+            following = "".join(nb["cells"][i + 1]["source"])
+            assert following.lstrip().startswith("<details>"), i
+
+
+def test_exercises_are_nbgrader_cells_whose_grade_cells_assert():
+    nb = _nb()
+    answers = [c for c in nb["cells"] if c["metadata"].get("nbgrader", {}).get("solution")]
+    grades = [c for c in nb["cells"] if c["metadata"].get("nbgrader", {}).get("grade")]
+    assert len(answers) >= 3 and len(grades) >= len(answers)
+    for c in grades:
+        meta = c["metadata"]["nbgrader"]
+        src = "".join(c["source"])
+        assert meta["locked"] and meta["points"] > 0 and meta["grade_id"].startswith("nb04-")
+        assert "assert feedback, feedback.message" in src and "ex04.check_" in src
+        assert "".join(c["outputs"][0]["data"]["text/plain"]).startswith("✓")  # solution passes
+    for c in answers:
+        src = "".join(c["source"])
+        assert "### BEGIN SOLUTION" in src and "### END SOLUTION" in src
+    ids = [c["metadata"]["nbgrader"]["grade_id"] for c in answers + grades]
+    assert len(ids) == len(set(ids))
+
+
+def _snapshot(demo):
+    state = {k: w.value for k, w in demo.controls.items()}
+    state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
+    return state
+
+
+def test_run_all_leaves_every_view_as_the_cell_that_built_it():
+    """No later cell changes an earlier view out of sight (reveals run only on a click)."""
+    ns, built = kernel_namespace(), {}
+    for i, cell in enumerate(_nb()["cells"]):
+        if cell["cell_type"] != "code":
+            continue
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
+        for name, obj in list(ns.items()):
+            if isinstance(obj, g._Demo) and id(obj) not in built:
+                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    assert len(built) == 8
+    for i, name, obj, state in built.values():
+        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
+    # and the reveals work when clicked
+    for i, cell in enumerate(_nb()["cells"]):
+        if cell["cell_type"] == "code" and "views.reveal(" in "".join(cell["source"]):
+            button = eval(compile("".join(cell["source"]).splitlines()[-1], "reveal", "eval"), ns)
+            button.reveal()
+            assert button.revealed and not button.status.is_error, (i, button.status.message)
