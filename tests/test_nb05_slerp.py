@@ -1,0 +1,656 @@
+"""Notebook 05's controllers, live demos and exercise checkers (views.slerp, exercises.slerp).
+
+The math is checked against scipy (``Rotation``, ``Slerp``) and the core; the demos are
+driven as a reader drives them, by setting every widget's ``.value`` across its range
+(presets with identical and opposite keys, t = 0 and t = 1, the long way round),
+asserting that no callback failed, no NaN reached the scene, and every actor stays in
+its picture.
+"""
+
+import itertools
+import json
+import re
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation, Slerp
+
+import graphics_transforms as gt
+from graphics_transforms import views
+
+views.setup()
+
+from graphics_transforms.exercises import slerp as ex  # noqa: E402
+from graphics_transforms.views import slerp as nb05  # noqa: E402
+from graphics_transforms.views.demo import projected_points  # noqa: E402
+from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
+from nbexec import kernel_namespace
+
+NOTEBOOK = Path(__file__).parents[1] / "notebooks" / "05_quaternion_slerp.ipynb"
+
+
+def scipy_rot(q):
+    return Rotation.from_quat(np.roll(np.asarray(q, dtype=float), -1, axis=-1))
+
+
+def wxyz(r):
+    return np.roll(r.as_quat(), 1, axis=-1)
+
+
+def keys_of(name):
+    return [np.radians(k) for k in nb05.PRESETS[name]]
+
+
+def angle_deg(p, q):
+    return np.degrees(gt.quat_angle_between(p, q))
+
+
+# --------------------------------------------------------------------------- pose and presets
+
+
+def test_pose_matrix_is_notebook_00s_fixed_angles():
+    yaw, pitch, roll = np.radians([30.0, -20.0, 45.0])
+    expected = Rotation.from_euler("xyz", [pitch, yaw, roll]).as_matrix()  # Rz·Ry·Rx
+    np.testing.assert_allclose(nb05.pose_matrix(yaw, pitch, roll), expected, atol=1e-12)
+    # positive pitch puts the nose (+z) down (notebook 00)
+    assert nb05.pose_matrix(0, np.radians(30), 0)[1, 2] < 0
+
+
+@pytest.mark.parametrize("name, angle", [("small angle (20°)", 20), ("90°", 90), ("179°", 179),
+                                         ("FIGURE 23's pair (45°)", 45),
+                                         ("FIGURE 19's pair (180°)", 180),
+                                         ("identical keys (0°)", 0)])
+def test_presets_are_the_angles_they_are_named_after(name, angle):
+    R1, R2 = (nb05.pose_matrix(*k) for k in keys_of(name))
+    got = np.degrees((scipy_rot(gt.quat_from_matrix(R2)) * scipy_rot(gt.quat_from_matrix(R1)).inv())
+                     .magnitude())
+    assert abs(got - angle) < 0.06, (name, got)
+    if angle in (20, 90, 179):  # the turn's axis is perpendicular to key 1's nose
+        axis, _ = gt.axis_angle_between(R1, R2)
+        assert abs(axis @ R1[:, 2]) < 0.02
+
+
+def test_figure23_preset_is_the_books_pair():
+    (y1, p1, r1), (y2, p2, r2) = nb05.PRESETS["FIGURE 23's pair (45°)"]
+    assert (p1, y1, r1) == (0, 90, 0) and (p2, y2, r2) == (90, 45, 90)  # fixed angles (x, y, z)
+    R1, R2 = (nb05.pose_matrix(*k) for k in keys_of("FIGURE 23's pair (45°)"))
+    np.testing.assert_allclose(R1[:, 2], [1, 0, 0], atol=1e-12)  # both noses along +x
+    np.testing.assert_allclose(R2[:, 2], [1, 0, 0], atol=1e-12)
+
+
+# --------------------------------------------------------------------------- FIGURE 25
+
+
+def test_euler_turn_reaches_pose_2_about_a_fixed_axis():
+    p1, p2 = np.radians([30, -20, 0]), np.radians([-49, 28, -5])
+    c = nb05.EulerTurnController(p1, p2, k=1.0)
+    np.testing.assert_allclose(c.R, c.R2, atol=1e-12)
+    rel = scipy_rot(gt.quat_from_matrix(c.R2)) * scipy_rot(gt.quat_from_matrix(c.R1)).inv()
+    np.testing.assert_allclose(c.axis * c.angle, rel.as_rotvec(), atol=1e-9)
+    np.testing.assert_allclose(c.body_axis, c.R1.T @ c.axis, atol=1e-12)
+    for k in (0.0, 0.3, 0.7):
+        c.set(k=k)
+        np.testing.assert_allclose(c.R @ c.R1.T @ c.axis, c.axis, atol=1e-12)  # the axis is fixed
+        turned = angle_deg(gt.quat_from_matrix(c.R1), gt.quat_from_matrix(c.R))
+        assert turned == pytest.approx(k * np.degrees(c.angle), abs=1e-6)
+    center, normal, radius = c.circle()
+    arc = c.arc()
+    np.testing.assert_allclose(np.linalg.norm(arc - center, axis=1), radius, atol=1e-12)
+    np.testing.assert_allclose((arc - center) @ normal, 0, atol=1e-12)
+
+
+def test_euler_turn_between_figure23_poses_is_45_about_the_nose():
+    c = nb05.EulerTurnController(np.radians([90, 0, 0]), np.radians([45, 90, 90]), 1.0)
+    np.testing.assert_allclose(c.axis, [1, 0, 0], atol=1e-12)
+    assert np.degrees(c.angle) == pytest.approx(45.0)
+    np.testing.assert_allclose(c.body_axis, [0, 0, 1], atol=1e-12)
+    c.set(pose2=c.pose1)
+    assert c.angle == 0 and "no turn" in c.note and np.all(np.isfinite(c.R))
+
+
+# --------------------------------------------------------------------------- FIGURE 26
+
+
+def test_figure26_controller_follows_the_figure():
+    c = nb05.Figure26Controller(*nb05.PRESETS["90°"], k=0.5)
+    np.testing.assert_allclose(c.B, np.cross(c.A1, c.A2), atol=1e-12)
+    assert c.phi == pytest.approx(np.arccos(c.A1 @ c.A2))
+    assert c.theta_k == pytest.approx(0.5 * (c.theta1 + c.theta2))
+    # A_k = R_B(k φ) A1
+    np.testing.assert_allclose(c.Ak, gt.matrix_from_axis_angle(c.B, 0.5 * c.phi) @ c.A1, atol=1e-12)
+    ks, off, km, wf, ws = c.curve()
+    assert off[0] < 1e-9 and off[-1] < 1e-9 and off.max() > np.radians(30)
+    np.testing.assert_allclose(ws, ws.mean(), rtol=1e-6)  # slerp: constant
+    assert wf.max() / wf.min() > 1.2  # FIGURE 26: not constant
+    for k in (0.0, 1.0):
+        c.set(k=k)
+        np.testing.assert_allclose(c.R, c.R1 if k == 0 else c.R2, atol=1e-9)
+
+
+def test_figure26_degenerate_keys_have_notes_and_no_nan():
+    c = nb05.Figure26Controller(*nb05.PRESETS["identical keys (0°)"])
+    assert "parallel" in c.note and np.all(np.isfinite(c.R))
+    c = nb05.Figure26Controller((0, 0, 0), (10, 0, 0))
+    assert "identity" in c.note and np.all(np.isfinite(c.R))
+
+
+# --------------------------------------------------------------------------- the race
+
+
+@pytest.mark.parametrize("name", list(nb05.PRESETS))
+@pytest.mark.parametrize("long_way", [False, True])
+def test_race_methods_match_the_core_and_scipy(name, long_way):
+    k1, k2 = keys_of(name)
+    c = nb05.RaceController(k1, k2, 0.5, long_way)
+    R1, R2 = nb05.pose_matrix(*k1), nb05.pose_matrix(*k2)
+    for t in (0.0, 0.3, 0.5, 1.0):
+        c.set(t=t)
+        for m, M in c.matrices.items():
+            assert np.all(np.isfinite(M)), (m, t)
+        np.testing.assert_allclose(c.now["matrix"], gt.interpolate_matrices(R1, R2, t), atol=1e-12)
+        fa = gt.interpolate_fixed_angles(k1[[1, 0, 2]], k2[[1, 0, 2]], t)
+        np.testing.assert_allclose(c.now["fixed"], gt.fixed_angles_matrix(*fa), atol=1e-12)
+        q1 = gt.quat_from_matrix(R1)
+        if not long_way:
+            if abs(abs(q1 @ gt.quat_from_matrix(R2)) - 0) > 1e-9:  # 180°: scipy may pick the other way
+                s = Slerp([0, 1], Rotation.from_matrix([R1, R2]))(t)
+                assert angle_deg(c.now_q["slerp"], wxyz(s)) < 1e-6
+        # quaternion lerp draws the same rotation as nlerp, scaled by |q|²
+        ql = gt.lerp(c.q1, c.q2_used, t)
+        np.testing.assert_allclose(c.now["qlerp"], (ql @ ql) * c.now["nlerp"], atol=1e-12)
+    # at t = 1 every method is at key 2 (quaternion methods: ±q2, the same rotation)
+    for m in nb05.METHODS:
+        if m != "qlerp":
+            np.testing.assert_allclose(c.now[m], R2, atol=1e-9, err_msg=m)
+    assert c.path_angle == pytest.approx(2 * np.pi - c.angle if long_way else c.angle)
+
+
+def test_race_speeds_slerp_constant_nlerp_exact():
+    c = nb05.RaceController(*keys_of("90°"))
+    np.testing.assert_allclose(c.speed["slerp"], c.angle, rtol=1e-6)
+    np.testing.assert_allclose(c.speed["nlerp"], c.exact_nlerp, rtol=1e-5)
+    np.testing.assert_allclose(c.speed["qlerp"], c.speed["nlerp"], rtol=1e-9)
+    exact = 1 / np.cos(c.angle / 4) ** 2
+    assert exact == pytest.approx(1.1716, abs=1e-4)
+    assert c.speed_ratio("nlerp") == pytest.approx(exact, rel=0.01)
+    c.set(long_way=True)
+    np.testing.assert_allclose(c.speed["slerp"], 2 * np.pi - c.angle, rtol=1e-6)
+    c = nb05.RaceController(*keys_of("179°"))
+    assert 1.95 < 1 / np.cos(c.angle / 4) ** 2 < 2.0
+    assert "1.983" in c.summary()
+
+
+def test_race_figure19_and_figure23_lessons():
+    c = nb05.RaceController(*keys_of("FIGURE 19's pair (180°)"), t=0.5)
+    np.testing.assert_allclose(c.now["matrix"], [[0, 0, 0], [0, 1, 0], [0, 0, 0]], atol=1e-12)
+    assert c.size["matrix"].min() < 1e-9 and "180°" in c.note
+    assert "flattened" in c.cell_text("matrix")
+    c = nb05.RaceController(*keys_of("FIGURE 23's pair (45°)"), t=0.5)
+    off = {m: np.degrees(np.arccos(np.clip(c.now[m][0, 2], -1, 1))) for m in nb05.METHODS}
+    assert off["fixed"] == pytest.approx(15.9, abs=0.1)  # GUIDE §2: about 16°
+    assert off["slerp"] < 1e-6 and off["nlerp"] < 1e-6
+
+
+def test_race_identical_keys_long_way_passes_through_zero_without_nan():
+    c = nb05.RaceController(*keys_of("identical keys (0°)"), t=0.5, long_way=True)
+    assert c.scale_now < 1e-12 and "q = 0" in c.note
+    assert np.all(np.isfinite(c.matrices["qlerp"]))
+    np.testing.assert_allclose(c.now["nlerp"], c.R1, atol=1e-12)  # ±q1 all along
+    assert c.path_angle == pytest.approx(2 * np.pi) and c.exact_nlerp is None
+    assert all(np.all(np.isfinite(v)) for v in c.speed.values())
+    c.set(long_way=False)
+    assert c.note == "identical keys: every method stays at key 1"
+
+
+def test_race_preset_constructor_and_distance_from_slerp():
+    c = nb05.RaceController.preset("90°", t=0.5)
+    np.testing.assert_allclose(c.key2, np.radians(nb05.PRESETS["90°"][1]))
+    off = c.off_slerp()
+    for m in ("matrix", "qlerp", "nlerp", "slerp"):  # halfway: the symmetric ones meet slerp
+        assert off[m] < 1e-7, m
+    assert off["fixed"] > np.radians(1) and off["axis_angle"] > np.radians(10)
+    c.set(t=0.25)
+    assert c.off_slerp()["nlerp"] > np.radians(0.5)  # nlerp is behind at t = 1/4
+    with pytest.raises(ValueError, match="expected a preset"):
+        nb05.RaceController.preset("45°")
+
+
+def test_race_rejects_bad_input():
+    c = nb05.RaceController()
+    with pytest.raises(ValueError, match="t in"):
+        c.set(t=1.5)
+    with pytest.raises(ValueError, match="finite"):
+        c.set(t=np.nan)
+    with pytest.raises(ValueError, match="three finite angles"):
+        c.set(key1=(0.0, 0.0))
+    with pytest.raises(ValueError, match="three finite angles"):
+        c.set(key2=(0.0, np.nan, 0.0))
+
+
+# --------------------------------------------------------------------------- S³
+
+
+def test_sphere_pole_minus_one_is_scipys_mrp():
+    c = nb05.SphereController(*keys_of("90°"), pole="-1")
+    np.testing.assert_allclose(c.points["q1"], scipy_rot(c.q1).as_mrp(), atol=1e-12)
+    p = c.points["q2"]
+    np.testing.assert_allclose(c.points["-q2"], -p / (p @ p), atol=1e-12)  # inversion
+    np.testing.assert_allclose(c.points["identity"], 0, atol=1e-15)
+
+
+@pytest.mark.parametrize("name", ["90°", "179°", "FIGURE 19's pair (180°)", "small angle (20°)"])
+def test_sphere_keys_pole_puts_the_great_circle_on_the_unit_circle(name):
+    c = nb05.SphereController(*keys_of(name), t=0.3)
+    for pts in (c.circle, c.slerp_path, c.slerp_dots, c.nlerp_dots):
+        np.testing.assert_allclose(np.linalg.norm(pts, axis=-1), 1, atol=1e-9)
+        np.testing.assert_allclose(pts[:, 2], 0, atol=1e-9)  # in the x-y plane
+    np.testing.assert_allclose(c.points["q1"], [1, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(c.points["-q1"], [-1, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(c.points["-q2"], -c.points["q2"], atol=1e-12)
+    chords = np.linalg.norm(np.diff(c.slerp_dots, axis=0), axis=1)
+    np.testing.assert_allclose(chords, chords[0], rtol=1e-9)  # equal t steps, equal steps
+    if c.angle > np.radians(30):
+        assert np.ptp(np.linalg.norm(np.diff(c.nlerp_dots, axis=0), axis=1)) > 1e-3
+    c.set(long_way=True)  # the same circle, drawn the same way up
+    np.testing.assert_allclose(c.points["q1"], [1, 0, 0], atol=1e-12)
+    assert c.slerp_dots[1][1] < 0  # the other way round
+
+
+def test_sphere_identical_keys_and_bad_pole():
+    c = nb05.SphereController(*keys_of("identical keys (0°)"))
+    assert "single point" in c.note and np.all(np.isfinite(c.circle))
+    c.set(long_way=True)
+    assert "−q1" in c.note and np.all(np.isfinite(c.slerp_path))
+    with pytest.raises(ValueError, match="expected pole"):
+        c.set(pole="north")
+
+
+# --------------------------------------------------------------------------- several keys
+
+
+def test_multikey_continuous_at_keys_and_velocity_jumps():
+    c = nb05.MultiKeyController()
+    for i in range(len(c.keys)):
+        c.set(t=float(i))
+        assert angle_deg(gt.quat_from_matrix(c.R_now), c.q[i]) < 1e-6
+    keys = Rotation.from_quat(np.roll(c.q, -1, axis=-1))
+    s = Slerp(np.arange(len(c.keys)), keys)(c.ts)
+    assert angle_deg(gt.quat_from_matrix(gt.quat_to_matrix(gt.slerp_keys(c.q, c.ts))), wxyz(s)).max() < 1e-6
+    for _, before, after in c.jumps:
+        assert np.linalg.norm(before - after) > np.radians(10)
+    c.set(spacing="by angle")
+    np.testing.assert_allclose(c.speed, c.speed.mean(), rtol=1e-6)  # the same speed everywhere
+    assert all(np.linalg.norm(b - a) > np.radians(10) for _, b, a in c.jumps)  # direction jumps
+    with pytest.raises(ValueError, match="spacing"):
+        c.set(spacing="random")
+    with pytest.raises(ValueError, match="K >= 2"):
+        nb05.MultiKeyController(keys=[[0, 0, 0]])
+
+
+# --------------------------------------------------------------------------- live views: sweeps
+
+
+def _values(w, n=7):
+    if hasattr(w, "options") and not hasattr(w, "min"):
+        return [o[1] if isinstance(o, tuple) else o for o in w.options]
+    if isinstance(w.value, bool):
+        return [True, False]
+    vals = list(np.linspace(w.min, w.max, n)) + [w.min, w.max]
+    return vals + [v for v in (0.0, 0.5, 1.0, 90.0, -90.0) if w.min <= v <= w.max]
+
+
+def _assert_clean(demo, errors_before, where=""):
+    new = views.ERRORS[errors_before:]
+    assert not new, f"{where}: callbacks failed: {new[:3]}"
+    for name, M in demo.scene.matrices.items():
+        assert np.all(np.isfinite(M)), f"{where}: {name}"
+        np.testing.assert_allclose(demo.scene.matrix(name), M)  # reached VTK as is
+    for name, mesh in demo.scene.meshes.items():
+        assert np.all(np.isfinite(np.asarray(mesh.points))), f"{where}: {name} has NaN points"
+    assert not demo.view.status.is_error, demo.view.status.message
+    assert "nan" not in getattr(demo, "info").value.lower()
+
+
+VIEWS = [nb05.EulerTurnView, nb05.Figure26View, nb05.RaceView, nb05.SphereView, nb05.MultiKeyView]
+
+
+@pytest.fixture(scope="module")
+def race():
+    return nb05.RaceView()
+
+
+@pytest.mark.parametrize("cls", VIEWS)
+def test_sweep_every_control(cls, race):
+    demo = race if cls is nb05.RaceView else cls()
+    n0 = len(views.ERRORS)
+    for name, w in demo.controls.items():
+        start = w.value
+        for v in _values(w, 5 if name[-1] in "12" else 9):
+            w.value = v
+            _assert_clean(demo, n0, f"{cls.__name__} {name} = {v}")
+        w.value = start
+    img = demo.scene.frame().astype(float)
+    assert img.std() > 5  # not a blank frame
+
+
+@pytest.mark.parametrize("preset", list(nb05.PRESETS))
+def test_race_every_preset_both_ways_at_every_t(race, preset):
+    n0 = len(views.ERRORS)
+    race.controls["keys"].value = preset
+    k1, k2 = nb05.PRESETS[preset]
+    got = [race.controls[n].value for n in ("yaw1", "pitch1", "roll1", "yaw2", "pitch2", "roll2")]
+    assert got == [*k1, *k2]
+    for long_way, t in itertools.product((False, True), (0.0, 0.01, 0.5, 0.99, 1.0)):
+        race.controls["long_way"].value = long_way
+        race.controls["t"].value = t
+        _assert_clean(race, n0, f"{preset}, long way {long_way}, t = {t}")
+        c = race.controller
+        for m in nb05.METHODS:
+            np.testing.assert_allclose(race.scene.matrices[f"plane_{m}"], c.matrices[m])
+            np.testing.assert_allclose(race.scene.meshes[f"path_{m}"].points, c.paths[m])
+        assert 'src="data:image/png;base64,' in race.plot_html.value
+    race.controls["long_way"].value = False
+
+
+def test_race_moving_a_key_says_custom_and_back(race):
+    race.controls["keys"].value = "90°"
+    race.controls["yaw2"].value = race.controls["yaw2"].value + 3
+    assert race.controls["keys"].value == nb05.CUSTOM
+    assert race.controller.angle != pytest.approx(np.radians(90), abs=1e-3)
+    race.controls["keys"].value = "90°"
+    assert race.controls["yaw2"].value == nb05.PRESETS["90°"][1][0]
+    assert race.controller.angle == pytest.approx(np.radians(90), abs=1e-3)
+
+
+def test_race_180_degrees_one_degree_off_flips_the_way(race):
+    race.controls["keys"].value = "FIGURE 19's pair (180°)"
+    race.controls["t"].value = 0.5
+    noses = []
+    for yaw2 in (-89, -91):
+        race.controls["yaw2"].value = yaw2
+        noses.append(race.controller.now["slerp"][:, 2])
+    assert noses[0][2] > 0.99 and noses[1][2] < -0.99  # through the identity, or the half turn
+
+
+def test_main_slider_is_the_race_key_2_yaw_and_changes_the_view_and_plot(race):
+    main = [w for w in race.controls.values() if MAIN_SLIDER_CLASS in w._dom_classes]
+    assert main == [race.controls["yaw2"]]
+    assert main[0].step >= 1  # one arrow key press changes the handle's aria-valuenow (1 decimal)
+    before, plot = race.view.image.value, race.plot_html.value
+    main[0].value = main[0].value + 1
+    assert race.view.image.value != before and race.plot_html.value != plot
+    before = race.view.image.value
+    race.controls["t"].value = 0.77 if race.controls["t"].value != 0.77 else 0.3
+    assert race.view.image.value != before
+    for cls in (nb05.EulerTurnView, nb05.Figure26View, nb05.SphereView, nb05.MultiKeyView):
+        d = cls()
+        assert not [w for w in d.controls.values() if MAIN_SLIDER_CLASS in w._dom_classes]
+
+
+def test_static_fallbacks_show_picture_controls_and_plots(race):
+    bundle = race._repr_mimebundle_()
+    assert "image/png" in bundle and bundle["text/plain"].startswith("[3D view 540×360")
+    html = bundle["text/html"]
+    assert html.count("data:image/png;base64,") == 2  # the cells and the speed plot
+    assert "long way round" in html and "key 2" in html and "yaw y" in html
+    html = nb05.MultiKeyView()._repr_mimebundle_()["text/html"]
+    assert html.count("data:image/png;base64,") == 2 and "key times" in html
+
+
+def test_views_reject_unknown_presets():
+    for cls in (nb05.RaceView, nb05.Figure26View, nb05.SphereView):
+        with pytest.raises(ValueError, match="expected a preset"):
+            cls(preset="270°")
+
+
+# --------------------------------------------------------------------------- framing
+
+
+def _in_image(xy, rect, where):
+    x0, y0, x1, y1 = rect
+    assert np.all((xy[:, 0] >= x0 - 0.5) & (xy[:, 0] <= x1 + 0.5) & (xy[:, 1] >= y0 - 0.5)
+                  & (xy[:, 1] <= y1 + 0.5)), (
+        f"{where}: leaves its picture, x in [{xy[:, 0].min():.0f}, {xy[:, 0].max():.0f}], "
+        f"y in [{xy[:, 1].min():.0f}, {xy[:, 1].max():.0f}] for {rect}")
+
+
+def test_cell_projection_matches_vtk(race):
+    import vtk
+
+    race.scene.frame()
+    name, cell = "plane_axis_angle", nb05.METHODS.index("axis_angle")
+    xy = nb05.CellScene.projected_points(race.scene, name, cell)
+    M, pts = race.scene.matrices[name], np.asarray(race.scene.meshes[name].points)
+    ren = race.scene.plotter.renderers[cell]
+    coord = vtk.vtkCoordinate()
+    coord.SetCoordinateSystemToWorld()
+    for i in (0, len(pts) // 2, len(pts) - 1):
+        coord.SetValue(*(M[:3, :3] @ pts[i] + M[:3, 3]))
+        dx, dy = coord.GetComputedDoubleDisplayValue(ren)
+        np.testing.assert_allclose(xy[i], [dx, race.scene.size[1] - dy], atol=1.0)
+
+
+def test_race_every_actor_stays_in_its_cell(race):
+    rects = nb05.CellScene.viewports(race.scene)
+    assert len(rects) == 6
+    for preset, long_way, t in itertools.product(nb05.PRESETS, (False, True), (0.0, 0.5, 1.0)):
+        race.controls["keys"].value = preset
+        race.controls["long_way"].value = long_way
+        race.controls["t"].value = t
+        race.scene.frame()
+        for name, cell in race.cell_of.items():
+            if race.scene.actors[name].GetVisibility():
+                xy = nb05.CellScene.projected_points(race.scene, name, cell)
+                _in_image(xy, rects[cell], f"{preset}, long {long_way}, t = {t}, {name}")
+    race.controls["long_way"].value = False
+
+
+@pytest.mark.parametrize("cls", [nb05.EulerTurnView, nb05.Figure26View, nb05.SphereView,
+                                 nb05.MultiKeyView])
+def test_single_views_keep_everything_in_the_image_at_every_end(cls):
+    demo = cls()
+    w, h = demo.scene.size
+    controls = list(demo.controls.items())
+    for name, wdg in controls:
+        start = wdg.value
+        for v in _values(wdg, 3):
+            wdg.value = v
+            demo.scene.frame()
+            for actor, a in demo.scene.actors.items():
+                if a.GetVisibility() and actor != "world":
+                    _in_image(projected_points(demo.scene, actor), (0, 0, w, h),
+                              f"{cls.__name__} {name} = {v}, {actor}")
+        wdg.value = start
+
+
+# --------------------------------------------------------------------------- checkers
+
+
+def good_multiply(p, q):
+    s1, v1, s2, v2 = p[0], p[1:], q[0], q[1:]
+    return np.r_[s1 * s2 - v1 @ v2, s1 * v2 + s2 * v1 + np.cross(v1, v2)]
+
+
+def test_check_ex1_solution_and_named_mistakes():
+    assert ex.check_ex1(good_multiply) and ex.check_ex1(good_multiply, hidden=True)
+    cases = {
+        "factors swapped": lambda p, q: good_multiply(q, p),
+        "cross-product term v1 × v2 is missing":
+            lambda p, q: np.r_[p[0] * q[0] - p[1:] @ q[1:], p[0] * q[1:] + q[0] * p[1:]],
+        "scalar-last": lambda p, q: np.roll(good_multiply(p, q), -1),
+        "you read the quaternions as [x, y, z, s]":
+            lambda p, q: np.roll(good_multiply(np.roll(p, 1), np.roll(q, 1)), -1),
+        "+ v1•v2": lambda p, q: np.r_[p[0] * q[0] + p[1:] @ q[1:], good_multiply(p, q)[1:]],
+        "each scalar multiplies the *other* vector":
+            lambda p, q: np.r_[good_multiply(p, q)[0], p[0] * p[1:] + q[0] * q[1:] + np.cross(p[1:], q[1:])],
+        "component-wise": lambda p, q: p * q,
+    }
+    for words, f in cases.items():
+        fb = ex.check_ex1(f)
+        assert not fb and words in fb.message, (words, fb.message)
+        assert not ex.check_ex1(f, hidden=True)
+    for garbage, words in ((None, "expected a function"), (lambda p: p, "could not be called"),
+                           (lambda p, q: None, "returned None"), (lambda p, q: [1, 2], "shape (2,)"),
+                           (lambda p, q: [np.nan] * 4, "NaN"), (lambda p, q: 1 / 0, "ZeroDivision"),
+                           (lambda p, q: "abcd", "expected 4 numbers")):
+        fb = ex.check_ex1(garbage)
+        assert not fb and words in fb.message, (words, fb.message)
+
+    def stub(p, q):
+        raise NotImplementedError()
+
+    assert "not answered yet" in ex.check_ex1(stub).message
+
+
+def test_check_ex2_accepts_minus_q_and_names_mistakes():
+    q = gt.quat_from_axis_angle([1, 1, 1], np.radians(90))
+    assert ex.check_ex2a(q) and "same rotation" in ex.check_ex2a(-q).message
+    assert ex.check_ex2a(gt.quat_from_axis_angle([-1, -1, -1], -np.radians(90)))  # EQ 28
+    u = np.ones(3) / np.sqrt(3)
+    for wrong, words in ((np.r_[np.cos(np.pi / 4), np.sin(np.pi / 4) * np.ones(3)], "not unit length"),
+                         (np.r_[np.cos(np.pi / 2), np.sin(np.pi / 2) * u], "half angle"),
+                         (np.r_[np.cos(45.0), np.sin(45.0) * u], "degrees"),
+                         (gt.quat_conjugate(q), "inverse"), (np.roll(q, -1), "scalar-last")):
+        fb = ex.check_ex2a(wrong)
+        assert not fb and words in fb.message, (words, fb.message)
+    v = np.array([1.0, 0.0, 0.0])
+    right = Rotation.from_rotvec(u * np.pi / 2).apply(v)  # scipy: +90° about (1, 1, 1)
+    assert ex.check_ex2b(right)
+    fb = ex.check_ex2b(gt.quat_rotate_book(q, v))
+    assert not fb and "book's EQ 24" in fb.message and "−θ" in fb.message
+    assert "whole quaternion" in ex.check_ex2b(np.r_[0.0, right]).message
+    assert "scales by |q|²" in ex.check_ex2b(3 * right).message
+    qq = gt.quat_multiply(gt.quat_multiply(q, np.r_[0, v]), q)[1:]
+    assert "must be q⁻¹" in ex.check_ex2b(qq).message
+    assert "not rotated" in ex.check_ex2b(v).message
+    assert "3-vector" in ex.check_ex2b([1, 2]).message and "None" in ex.check_ex2b(None).message
+
+
+def my_slerp(q1, q2, t):
+    d = q1 @ q2
+    if d < 0:
+        q2, d = -q2, -d
+    if d > 1 - 1e-10:
+        r = (1 - t) * q1 + t * q2
+        return r / np.linalg.norm(r)
+    om = np.arccos(d)
+    return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
+
+
+def test_check_ex3_solution_and_each_failing_property():
+    assert ex.check_ex3(my_slerp) and ex.check_ex3(my_slerp, hidden=True)
+    assert ex.check_ex3(lambda a, b, t: gt.slerp(a, b, t))
+
+    def long_way(q1, q2, t):
+        om = np.arccos(np.clip(q1 @ q2, -1, 1))
+        if om < 1e-9:
+            return q1
+        return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
+
+    def naive(q1, q2, t):
+        if q1 @ q2 < 0:
+            q2 = -q2
+        om = np.arccos(np.clip(q1 @ q2, -1, 1))
+        return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
+
+    cases = [
+        (lambda a, b, t: gt.nlerp(a, b, t), "speed", "this is nlerp"),
+        (lambda a, b, t: gt.lerp(a, b, t), "endpoints", "plain lerp"),
+        (lambda a, b, t: a, "endpoints", "at t = 1 slerp must give q2"),
+        (lambda a, b, t: gt.slerp(a, b, t ** 2), "speed", "equal steps of t should turn equal"),
+        (long_way, "shortest", "long way round"),
+        (naive, "identical", "divides 0 by 0"),
+    ]
+    for f, part, words in cases:
+        fb = ex.check_ex3(f, part=part)
+        assert not fb and words in fb.message, (words, fb.message)
+        full = ex.check_ex3(f)
+        assert not full  # and the whole check names a failing property too
+    assert ex.check_ex3(naive, part=("endpoints", "speed", "shortest"))  # only identical fails
+    with pytest.raises(ValueError, match="expected parts"):
+        ex.check_ex3(my_slerp, part="everything")
+
+
+def test_checkers_write_nothing_to_stderr(capsys):
+    def noisy(q1, q2, t):
+        warnings.warn("student warning")
+        with np.errstate(all="warn"):
+            return np.array([1.0, 0.0, 0.0, 0.0]) / 0.0
+
+    assert not ex.check_ex3(noisy)
+    assert not ex.check_ex1(lambda p, q: np.log(-p))
+    captured = capsys.readouterr()
+    assert captured.err == ""
+
+
+# --------------------------------------------------------------------------- the notebook itself
+
+
+def _notebook():
+    return json.loads(NOTEBOOK.read_text())
+
+
+def _sources(kind=None):
+    return ["".join(c["source"]) for c in _notebook()["cells"] if kind in (None, c["cell_type"])]
+
+
+def test_notebook_links_exercises_and_reveals():
+    md = "\n".join(_sources("markdown"))
+    assert "(04_gimbal_lock.ipynb)" in md and "(00_start_here.ipynb)" in md
+    for nb in ("01_spaces", "02_homogeneous_matrices", "03_incremental_rotation", "04_gimbal_lock"):
+        assert f"({nb}.ipynb)" in md
+    assert "coming" not in md.lower()
+    for eq in range(20, 29):
+        assert f"EQ {eq}" in md, eq
+    for fig in (19, 23, 25, 26):
+        assert f"FIGURE {fig}" in md
+    assert md.count("> **⚠") >= 3 and "What we learned" in md and "References" in md
+    code = _sources("code")
+    assert sum("views.reveal(" in s for s in code) >= 3
+    meta = [c["metadata"].get("nbgrader") for c in _notebook()["cells"]]
+    answers = [m["grade_id"] for m in meta if m and m["solution"]]
+    grades = [m for m in meta if m and m["grade"]]
+    assert answers == ["nb05-ex1-answer", "nb05-ex2-answer", "nb05-ex3-answer"]
+    assert len(grades) >= 5 and all(g["locked"] and g["points"] > 0 for g in grades)
+
+
+def test_notebook_exercise_statements_match_the_checkers_data():
+    md = "\n".join(_sources("markdown"))
+    assert "90° about the axis (1, 1, 1)" in md and "`v = (1, 0, 0)`" in md
+    assert ex.EX2 == dict(axis=(1.0, 1.0, 1.0), angle=float(np.radians(90.0)), v=(1.0, 0.0, 0.0))
+
+
+def test_notebook_committed_clean_and_small():
+    nb = _notebook()
+    assert "widgets" not in nb["metadata"]
+    assert NOTEBOOK.stat().st_size < 1.5e6
+    text = NOTEBOOK.read_text()
+    assert not re.search(r"/(work|home|tmp)/", text.replace("/tmp/ipykernel", ""))
+    for c in nb["cells"]:
+        for o in c.get("outputs", []):
+            assert o.get("output_type") != "error" and o.get("name") != "stderr", o
+
+
+def _snapshot(demo):
+    state = {k: w.value for k, w in demo.controls.items()}
+    state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
+    return state
+
+
+def test_run_all_leaves_every_view_as_the_cell_that_built_it():
+    """No later cell changes an earlier view out of sight (only the reveal buttons do, on a click)."""
+    ns, built = kernel_namespace(), {}
+    for i, cell in enumerate(_notebook()["cells"]):
+        if cell["cell_type"] != "code":
+            continue
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a cell that warns would write to stderr
+            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
+        for name, obj in list(ns.items()):
+            if isinstance(obj, nb05._View) and id(obj) not in built:
+                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    assert len(built) == 5
+    for i, name, obj, state in built.values():
+        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
