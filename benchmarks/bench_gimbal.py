@@ -55,21 +55,10 @@ from graphics_transforms import views  # noqa: E402
 
 
 def build_pilot(size):
-    from graphics_transforms.views import models
+    """Notebook 00's one-aircraft scene, the reference (the same build as bench_views.py)."""
+    from bench_views import build  # this folder is on sys.path when run as a script
 
-    scene = views.Scene(size=size)
-    scene.add_mesh(models.axes_triad(2.2), name="world")
-    scene.add_mesh(models.aircraft(), name="plane")
-    view = views.LiveView(scene)
-    plane = views.FixedAnglesController()
-    yaw = views.main_slider(views.angle_slider("yaw y", 0))
-
-    def update(yaw):
-        plane.set(y=yaw)
-        scene.set_matrix("plane", plane.matrix)
-
-    views.connect({"yaw": yaw}, update, view)
-    return scene, view, yaw
+    return build(size)
 
 
 def build_gimbal(size):

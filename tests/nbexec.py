@@ -1,12 +1,64 @@
-"""What a notebook cell finds in a Jupyter kernel, for tests that run cells with ``exec``.
+"""Run a notebook's code cells in-process, as a kernel would, for tests that inspect the result.
 
 IPython puts ``display`` among the builtins of a kernel; the grade cells call it
-(``display(feedback)``: a bare last expression would be read by nbgrader as a score).
+(``display(feedback)``: a bare last expression would be read by nbgrader as a score),
+so the namespace here has it too.
 """
 
+from __future__ import annotations
+
+import json
+import warnings
+from pathlib import Path
+
+import numpy as np
 from IPython.display import display
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 
 
 def kernel_namespace() -> dict:
     """A fresh namespace for ``exec``-ing notebook cells, with ``display`` as in a kernel."""
     return {"display": display}
+
+
+def code_cells(notebook: str | Path):
+    """``(index, source)`` of every code cell of ``notebooks/<notebook>`` (or a path)."""
+    path = Path(notebook) if Path(notebook).is_file() else NOTEBOOKS / notebook
+    for i, cell in enumerate(json.loads(path.read_text())["cells"]):
+        if cell["cell_type"] == "code":
+            yield i, "".join(cell["source"])
+
+
+def snapshot(demo) -> dict:
+    """A demo's state: its controls' values and its scene's matrices (rounded)."""
+    state = {k: w.value for k, w in demo.controls.items()}
+    if hasattr(demo, "scene"):
+        state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
+    return state
+
+
+def run_all(notebook, is_view=None, warn: str | None = None):
+    """Run every code cell in order (Run All, nobody clicking).
+
+    Returns ``(ns, built)``: the namespace, and for every object ``is_view(obj)`` accepts,
+    ``(cell index, name, obj, snapshot right after the cell that built it)``. ``warn`` is a
+    ``warnings.simplefilter`` action for the cells ("error": a cell that warns fails).
+    """
+    ns, built = kernel_namespace(), {}
+    for i, src in code_cells(notebook):
+        with warnings.catch_warnings():
+            if warn:
+                warnings.simplefilter(warn)
+            exec(compile(src, f"cell {i}", "exec"), ns)
+        if is_view is not None:
+            for name, obj in list(ns.items()):
+                if is_view(obj) and id(obj) not in built:
+                    built[id(obj)] = (i, name, obj, snapshot(obj))
+    return ns, list(built.values())
+
+
+def views_changed_later(built) -> list[str]:
+    """The views of ``run_all`` whose state a later cell changed (should be none)."""
+    return [f"the view {name!r} of cell {i} was changed by a later cell"
+            for i, name, obj, state in built if snapshot(obj) != state]

@@ -171,4 +171,4 @@ def test_each_topic_notebook_links_the_next():
     for name, nxt in (("01_spaces.ipynb", "02_homogeneous_matrices.ipynb"),
                       ("02_homogeneous_matrices.ipynb", "03_incremental_rotation.ipynb")):
         last = _nb(name).cells[-1].source
-        assert f"**Next:** [" in last and f"({nxt})" in last, name
+        assert "**Next:** [" in last and f"({nxt})" in last, name

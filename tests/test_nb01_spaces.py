@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import graphics_transforms as gt
-from nbexec import kernel_namespace
+from nbexec import run_all
 
 pv = pytest.importorskip("pyvista")
 vtk = pytest.importorskip("vtk")
@@ -555,18 +555,10 @@ def test_checkers_name_the_reversed_w_and_the_unchanged_direction():
 @pytest.fixture(scope="module")
 def notebook_ns():
     """Every code cell of notebook 01 run in order (the solutions in place), as Run All does."""
-    import json
-    from pathlib import Path
-
     from graphics_transforms import views
 
     views.setup()
-    nb = json.loads((Path(__file__).parents[1] / "notebooks/01_spaces.ipynb").read_text())
-    ns = kernel_namespace()
-    for i, cell in enumerate(nb["cells"]):
-        if cell["cell_type"] == "code":
-            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
-    return ns
+    return run_all("01_spaces.ipynb")[0]
 
 
 def test_reveals_show_the_answers_the_text_gives(notebook_ns):

@@ -18,7 +18,7 @@ views.setup()
 
 from graphics_transforms.views import homogeneous as h  # noqa: E402
 from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
-from nbexec import kernel_namespace
+from nbexec import run_all, views_changed_later
 
 
 # --------------------------------------------------------------------------- controllers
@@ -509,30 +509,11 @@ def test_rigid_case_in_degrees_is_described_as_rigid():
     assert rigid and gt.is_rigid_motion(M) and "still a rotation, so rigid" in desc
 
 
-def _snapshot(demo):
-    state = {k: w.value for k, w in demo.controls.items()}
-    if hasattr(demo, "scene"):
-        state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
-    return state
-
-
 def test_run_all_leaves_every_view_as_the_cell_that_built_it():
     """No later cell changes an earlier view out of sight (or it puts it back)."""
-    import json
-    from pathlib import Path
-
-    nb = json.loads((Path(__file__).parents[1] / "notebooks/02_homogeneous_matrices.ipynb").read_text())
-    ns, built = kernel_namespace(), {}
-    for i, cell in enumerate(nb["cells"]):
-        if cell["cell_type"] != "code":
-            continue
-        exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
-        for name, obj in list(ns.items()):
-            if isinstance(obj, h._Demo) and id(obj) not in built:
-                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    ns, built = run_all("02_homogeneous_matrices.ipynb", lambda o: isinstance(o, h._Demo))
     assert len(built) >= 5
-    for i, name, obj, state in built.values():
-        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
+    assert not views_changed_later(built)
 
 
 def test_static_fallback_shows_the_matrices_under_the_view():
@@ -569,15 +550,7 @@ def test_placement_gamma_at_180_prints_one_way():
 @pytest.fixture(scope="module")
 def notebook_ns():
     """Every code cell of notebook 02 run in order (the solutions in place), as Run All does."""
-    import json
-    from pathlib import Path
-
-    nb = json.loads((Path(__file__).parents[1] / "notebooks/02_homogeneous_matrices.ipynb").read_text())
-    ns = kernel_namespace()
-    for i, cell in enumerate(nb["cells"]):
-        if cell["cell_type"] == "code":
-            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
-    return ns
+    return run_all("02_homogeneous_matrices.ipynb")[0]
 
 
 def test_reveals_move_their_views_and_show_the_answers_the_text_gives(notebook_ns):

@@ -27,7 +27,7 @@ from graphics_transforms.exercises import gimbal as ex  # noqa: E402
 from graphics_transforms.views import gimbal as g  # noqa: E402
 from graphics_transforms.views.demo import projected_points  # noqa: E402
 from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
-from nbexec import kernel_namespace
+from nbexec import run_all, views_changed_later
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = ROOT / "notebooks" / "04_gimbal_lock.ipynb"
@@ -576,27 +576,11 @@ def test_exercises_are_nbgrader_cells_whose_grade_cells_assert():
     assert len(ids) == len(set(ids))
 
 
-def _snapshot(demo):
-    state = {k: w.value for k, w in demo.controls.items()}
-    state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
-    return state
-
-
 def test_run_all_leaves_every_view_as_the_cell_that_built_it():
     """No later cell changes an earlier view out of sight (reveals run only on a click)."""
-    ns, built = kernel_namespace(), {}
-    for i, cell in enumerate(_nb()["cells"]):
-        if cell["cell_type"] != "code":
-            continue
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
-        for name, obj in list(ns.items()):
-            if isinstance(obj, g._Demo) and id(obj) not in built:
-                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    ns, built = run_all(NOTEBOOK, lambda o: isinstance(o, g._Demo), warn="ignore")
     assert len(built) == 8
-    for i, name, obj, state in built.values():
-        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
+    assert not views_changed_later(built)
     # and the reveals work when clicked
     for i, cell in enumerate(_nb()["cells"]):
         if cell["cell_type"] == "code" and "views.reveal(" in "".join(cell["source"]):

@@ -26,7 +26,7 @@ from graphics_transforms.exercises import slerp as ex  # noqa: E402
 from graphics_transforms.views import slerp as nb05  # noqa: E402
 from graphics_transforms.views.demo import projected_points  # noqa: E402
 from graphics_transforms.views.widgets import MAIN_SLIDER_CLASS  # noqa: E402
-from nbexec import kernel_namespace
+from nbexec import run_all, views_changed_later
 
 NOTEBOOK = Path(__file__).parents[1] / "notebooks" / "05_quaternion_slerp.ipynb"
 
@@ -633,24 +633,8 @@ def test_notebook_committed_clean_and_small():
             assert o.get("output_type") != "error" and o.get("name") != "stderr", o
 
 
-def _snapshot(demo):
-    state = {k: w.value for k, w in demo.controls.items()}
-    state.update({f"M {k}": np.round(M, 9).tolist() for k, M in demo.scene.matrices.items()})
-    return state
-
-
 def test_run_all_leaves_every_view_as_the_cell_that_built_it():
     """No later cell changes an earlier view out of sight (only the reveal buttons do, on a click)."""
-    ns, built = kernel_namespace(), {}
-    for i, cell in enumerate(_notebook()["cells"]):
-        if cell["cell_type"] != "code":
-            continue
-        with warnings.catch_warnings():
-            warnings.simplefilter("error")  # a cell that warns would write to stderr
-            exec(compile("".join(cell["source"]), f"cell {i}", "exec"), ns)
-        for name, obj in list(ns.items()):
-            if isinstance(obj, nb05._View) and id(obj) not in built:
-                built[id(obj)] = (i, name, obj, _snapshot(obj))
+    ns, built = run_all(NOTEBOOK, lambda o: isinstance(o, nb05._View), warn="error")
     assert len(built) == 5
-    for i, name, obj, state in built.values():
-        assert _snapshot(obj) == state, f"the view {name!r} of cell {i} was changed by a later cell"
+    assert not views_changed_later(built)

@@ -220,14 +220,18 @@ def frame_poses(scene, poses, fill: float = 0.9, extra=None) -> dict:
     return {"distance": D, "focal_point": f}
 
 
-def projected_points(scene, name: str) -> np.ndarray:
+def projected_points(scene, name: str, renderer=None, viewport=None) -> np.ndarray:
     """Pixel coordinates ``(n, 2)`` (x right, y down) of actor ``name``'s points in the last frame.
 
     Through VTK's composite projection of the scene camera (world to
-    normalised device coordinates), for tests of the framing.
+    normalised device coordinates), for tests of the framing. For a scene with
+    several renderers side by side, pass the ``renderer`` and its ``viewport``
+    ``(x0, y0, x1, y1)`` in pixels of the whole frame (default: the whole frame).
     """
-    cam = scene.plotter.camera
     w, h = scene.size
+    x0, y0, x1, y1 = (0, 0, w, h) if viewport is None else viewport
+    w, h = x1 - x0, y1 - y0
+    cam = (scene.plotter.camera if renderer is None else renderer.GetActiveCamera())
     P = np.array([[cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1).GetElement(i, j)
                    for j in range(4)] for i in range(4)])
     M = scene.matrices[name]
@@ -235,7 +239,7 @@ def projected_points(scene, name: str) -> np.ndarray:
     world = pts @ M[:3, :3].T + M[:3, 3]
     ndc = np.c_[world, np.ones(len(world))] @ P.T
     ndc = ndc[:, :3] / ndc[:, 3:4]
-    return np.c_[(ndc[:, 0] + 1) * w / 2, (1 - ndc[:, 1]) * h / 2]
+    return np.c_[x0 + (ndc[:, 0] + 1) * w / 2, y0 + (1 - ndc[:, 1]) * h / 2]
 
 
 def sweep_values(slider, n: int = 24) -> list:

@@ -46,6 +46,7 @@ from .. import axis_angle as _aa
 from .. import quaternions as _q
 from .. import transforms as _t
 from .demo import Demo as _Demo, Tag as _Tag, arrow_matrix, fmt_number as _fmt
+from .demo import projected_points as _projected_points
 
 __all__ = [
     "METHODS", "LABELS", "COLORS", "PRESETS", "pose_matrix", "nose_tip",
@@ -1198,18 +1199,8 @@ class CellScene:
     def projected_points(scene, name: str, cell: int) -> np.ndarray:
         """Pixel coordinates ``(n, 2)`` (x right, y down, whole frame) of actor ``name``'s points,
         drawn in cell ``cell`` (row by row), through that cell's camera projection."""
-        ren = scene.plotter.renderers[cell]
-        x0, y0, x1, y1 = CellScene.viewports(scene)[cell]
-        w, h = x1 - x0, y1 - y0
-        cam = ren.GetActiveCamera()
-        P = np.array([[cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1).GetElement(i, j)
-                       for j in range(4)] for i in range(4)])
-        M = scene.matrices[name]
-        pts = np.asarray(scene.meshes[name].points, dtype=float)
-        world = pts @ M[:3, :3].T + M[:3, 3]
-        ndc = np.c_[world, np.ones(len(world))] @ P.T
-        ndc = ndc[:, :3] / ndc[:, 3:4]
-        return np.c_[x0 + (ndc[:, 0] + 1) * w / 2, y0 + (1 - ndc[:, 1]) * h / 2]
+        return _projected_points(scene, name, scene.plotter.renderers[cell],
+                                 CellScene.viewports(scene)[cell])
 
     @staticmethod
     def viewports(scene) -> list:
