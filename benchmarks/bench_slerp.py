@@ -29,13 +29,11 @@ Results also go to ``benchmarks/results/bench_slerp.json`` (git-ignored).
 from __future__ import annotations
 
 import argparse
-import asyncio
 import json
 import os
 import pathlib
 import platform
 import sys
-import threading
 import time
 
 import numpy as np
@@ -95,30 +93,9 @@ def bench_main(table, rounds):
 
 def bench_thread(view, w, values):
     """Set ``w.value`` on a worker thread; time until the main loop pushed the frame."""
+    from bench_views import time_cross_thread  # this folder is on sys.path when run as a script
 
-    async def main():
-        ts = []
-        loop = asyncio.get_running_loop()
-        view._loop = loop  # the view schedules its render on this loop (as in a kernel)
-        for v in values:
-            done = asyncio.Event()
-            pushed = view.frames_pushed
-
-            def watch(change, done=done, pushed=pushed):
-                if view.frames_pushed >= pushed:
-                    loop.call_soon_threadsafe(done.set)
-
-            view.image.observe(watch, names="value")
-            t0 = time.perf_counter()
-            th = threading.Thread(target=lambda v=v: setattr(w, "value", v))
-            th.start()
-            await asyncio.wait_for(done.wait(), 10)
-            ts.append(time.perf_counter() - t0)
-            view.image.unobserve(watch, names="value")
-            th.join()
-        return np.array(ts) * 1e3
-
-    return asyncio.run(main())
+    return time_cross_thread(view, w, values)
 
 
 def best_of(fns, repeats):

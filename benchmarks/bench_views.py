@@ -75,14 +75,17 @@ def bench_main(size, n):
     return np.array(ts) * 1e3, png, np.array(cpu) * 1e3
 
 
-def bench_thread(size, n):
+def time_cross_thread(view, w, values, timeout: float = 10.0):
+    """Set ``w.value`` on a worker thread (as JupyterLab's widget subshell does) for each of
+    ``values``; milliseconds until the view's main loop pushed the new frame."""
+
     async def main():
-        scene, view, yaw = build(size)
         ts = []
-        for v in [10.0, 20.0, 30.0] + values(n):
+        loop = asyncio.get_running_loop()
+        view._loop = loop  # the view schedules its render on this loop (as in a kernel)
+        for v in values:
             done = asyncio.Event()
             pushed = view.frames_pushed
-            loop = asyncio.get_running_loop()
 
             def watch(change, done=done, pushed=pushed):
                 if view.frames_pushed >= pushed:
@@ -90,17 +93,23 @@ def bench_thread(size, n):
 
             view.image.observe(watch, names="value")
             t0 = time.perf_counter()
-            th = threading.Thread(target=lambda v=v: setattr(yaw, "value", v))
+            th = threading.Thread(target=lambda v=v: setattr(w, "value", v))
             th.start()
-            await asyncio.wait_for(done.wait(), 5)
+            await asyncio.wait_for(done.wait(), timeout)
             ts.append(time.perf_counter() - t0)
             view.image.unobserve(watch, names="value")
             th.join()
-        png = len(view.image.value)
-        scene.close()
-        return np.array(ts[3:]) * 1e3, png, None
+        return np.array(ts) * 1e3
 
     return asyncio.run(main())
+
+
+def bench_thread(size, n):
+    scene, view, yaw = build(size)
+    ts = time_cross_thread(view, yaw, [10.0, 20.0, 30.0] + values(n), timeout=5.0)
+    png = len(view.image.value)
+    scene.close()
+    return ts[3:], png, None
 
 
 def main(argv=None):

@@ -458,4 +458,4 @@ def test_notebook_is_small_clean_and_reveals_nothing():
             plain = o.get("data", {}).get("text/plain", "")
             plain = plain if isinstance(plain, str) else "".join(plain)
             assert plain.startswith("[button"), plain
-    assert "/work/" not in NOTEBOOK.read_text()
+    assert f"{NOTEBOOK.resolve().parents[2]}/" not in NOTEBOOK.read_text()  # no path of this machine

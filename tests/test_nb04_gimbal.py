@@ -522,7 +522,10 @@ def test_notebook_is_small_clean_and_machine_independent():
     assert NOTEBOOK.stat().st_size <= 1.5e6
     assert "widgets" not in _nb()["metadata"]
     assert "application/vnd.jupyter.widget" not in text
-    assert not re.search(r"/work/|/tmp/|/home/|/root/", text)
+    import tempfile
+
+    for here in (ROOT.parent, Path.home(), Path(tempfile.gettempdir())):  # no path of this machine
+        assert f"{here}/" not in text, here
     assert _nb()["metadata"]["kernelspec"]["name"] == "python3"
 
 
