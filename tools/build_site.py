@@ -431,6 +431,11 @@ def build(names: list[str], out: Path, live_url: str, jobs: int, force: bool) ->
     t_book = time.perf_counter() - t1
     warnings = [re.sub(r"\x1b\[[0-9;]*m", "", ln) for ln in "\n".join(logs).splitlines()
                 if "WARNING" in ln or "ERROR" in ln]
+    # the themes' Jinja macro files (webpack-macros.html) land in _static as they are: not
+    # pages, and their {{ pathto(...) }} links point nowhere
+    for f in (site_dir / "_static").glob("*.html"):
+        if "{{ pathto(" in f.read_text(encoding="utf-8", errors="replace"):
+            f.unlink()
     bad = remote_references(site_dir)
     if bad:
         raise SystemExit("pages would load from another host:\n  " + "\n  ".join(bad[:20]))
@@ -484,6 +489,10 @@ def main(argv: list[str] | None = None) -> int:
         log(f"done in {info['total_s']:.0f} s (execute {info['execute_s']:.0f} s, pages "
             f"{info['book_s']:.0f} s): {out / 'html'}, {mb:.1f} MB, largest page {big[0]} "
             f"{big[1] / 1e6:.2f} MB")
+        if "/OWNER/" in info["live_url"]:
+            log("note: the pages' 'Run this notebook live' links are a Binder URL with an OWNER "
+                "placeholder (no GitHub 'origin' remote here); before publishing, build with "
+                "make site LIVE_URL='https://<hub>/hub/user-redirect/lab/tree/<course>/{path}'")
     if args.serve is not None or args.serve_only:
         serve(out / "html", args.serve if args.serve is not None else 8000)
     return 0

@@ -427,6 +427,9 @@ SITE_CSS = """
 .gt-site-view .gt-static-panel { flex-wrap: wrap; gap: 8px 0; }
 .gt-site-view img { max-width: 100%; height: auto; }
 iframe.gt-site-frame { border: 0; display: block; }
+/* long words ("orthonormalization") wrap instead of pushing a phone's page sideways */
+.bd-article h1, .bd-article h2, .bd-article h3 { overflow-wrap: anywhere; hyphens: auto; }
+@media (max-width: 540px) { .bd-article h1 { font-size: 1.9rem; } .bd-article h2 { font-size: 1.45rem; } }
 details.gt-site-reveal { margin: 0.4em 0; border: 1px solid #c8c8cc; border-radius: 4px;
   padding: 0.3em 0.6em; }
 details.gt-site-reveal > summary { cursor: pointer; font-weight: 600; }

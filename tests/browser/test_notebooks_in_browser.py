@@ -58,8 +58,12 @@ if not NOTEBOOKS or os.environ.get("GT_BROWSER_DEMO") == "1":
     NOTEBOOKS.append(gb.DEMO_NAME)  # the harness' own demo, until real notebooks exist
 
 
-def _cases():
-    """(notebook, mode, client): each notebook once per mode and once per client.
+def _cases(mode: str):
+    """(notebook, mode, client) of one mode: each notebook once per mode and once per client.
+
+    The ``local`` cases run here, the ``hub`` cases in ``test_notebooks_under_a_hub.py``: two
+    modules of about 7 minutes each, so make test's two pytest-xdist workers share them
+    (``--dist loadscope`` keeps a module on one worker).
 
     Alternating keeps the cost of the JupyterLab-only suite (two runs per notebook) while
     every notebook runs in Notebook 7 and under the hub URL: even positions run Notebook 7
@@ -76,7 +80,7 @@ def _cases():
         else:
             pairs = [("local", "lab"), ("hub", "notebook7")]
         cases += [pytest.param(nb, m, c, id=f"{nb.removesuffix('.ipynb')}-{m}-{c}")
-                  for m, c in pairs]
+                  for m, c in pairs if m == mode]
     return cases
 
 
@@ -143,8 +147,13 @@ def _assert_no_problems(page, when: str) -> dict:
 
 
 @pytest.mark.browser
-@pytest.mark.parametrize("notebook, lab, client", _cases(), indirect=["lab"])
+@pytest.mark.parametrize("notebook, lab, client", _cases("local"), indirect=["lab"])
 def test_notebook_runs_and_view_follows_slider(lab, lab_page, notebook, client):
+    check_notebook_run(lab, lab_page, notebook, client)
+
+
+def check_notebook_run(lab, lab_page, notebook: str, client: str) -> None:
+    """One case of this module's docstring (also run by test_notebooks_under_a_hub.py)."""
     page, mode = lab_page, lab.mode
     stem = notebook.removesuffix(".ipynb")
     result = {"mode": mode, "client": client, "notebook": notebook, "status": "failed",
