@@ -60,6 +60,17 @@ import numpy as _np  # noqa: E402
 import pytest as _pytest  # noqa: E402
 
 
+#: numpy's print options before any test module is imported (as a fresh kernel has them).
+_FRESH_PRINTOPTIONS = _np.get_printoptions()
+
+
+def pytest_collection_finish(session):
+    """Importing the test modules must not change how numpy prints: colour-science (imported
+    by test_palette.py) sets ``legacy="1.13"`` at import, which padded every later printed
+    vector ("[ 1.  0.  0.]") on that worker."""
+    _np.set_printoptions(**_FRESH_PRINTOPTIONS)
+
+
 @_pytest.fixture(autouse=True)
 def _fresh_numpy_printoptions():
     """Each test starts with numpy's print options as a fresh kernel has them: notebooks that

@@ -16,7 +16,9 @@ import warnings
 import numpy as np
 import pytest
 
+_printoptions = np.get_printoptions()
 colour = pytest.importorskip("colour", reason="colour-science is a test dependency (pip install -e '.[test]')")
+np.set_printoptions(**_printoptions)  # colour-science sets legacy="1.13" printing at import
 
 from graphics_transforms.views import palette  # noqa: E402
 

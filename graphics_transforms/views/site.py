@@ -429,7 +429,14 @@ SITE_CSS = """
 iframe.gt-site-frame { border: 0; display: block; }
 /* long words ("orthonormalization") wrap instead of pushing a phone's page sideways */
 .bd-article h1, .bd-article h2, .bd-article h3 { overflow-wrap: anywhere; hyphens: auto; }
-@media (max-width: 540px) { .bd-article h1 { font-size: 1.9rem; } .bd-article h2 { font-size: 1.45rem; } }
+/* a wide formula scrolls in its own box on a phone instead of being cut at the edge */
+.bd-article div.math { overflow-x: auto; overflow-y: hidden; max-width: 100%; }
+@media (max-width: 540px) {
+  .bd-article h1 { font-size: 1.9rem; } .bd-article h2 { font-size: 1.45rem; }
+  /* an inline formula wider than the line scrolls in its own box, not cut at the edge */
+  .bd-article span.math { display: inline-block; max-width: 100%; overflow-x: auto;
+    overflow-y: hidden; vertical-align: middle; }
+}
 details.gt-site-reveal { margin: 0.4em 0; border: 1px solid #c8c8cc; border-radius: 4px;
   padding: 0.3em 0.6em; }
 details.gt-site-reveal > summary { cursor: pointer; font-weight: 600; }

@@ -185,6 +185,8 @@ def test_every_live_view_is_a_k3d_page_on_the_site(site, stem):
             assert sw["series"] > 0 and len(sw["values"]) > 2, f"{src}: an empty sweep {sw}"
             assert len(sw["desc"]) == len(sw["values"]), f"{src}: a description per step"
             sweeps += 1
+    # views/site.py bakes a sweep only for the panel that holds the notebook's main slider
+    # (CSS class gt-main-slider), so a sweep on the page is the main demo's
     assert sweeps >= 1, f"{stem}: no view carries a baked sweep (the main demo's slider)"
     on_site = {f.name for f in (site / "gt-views" / stem).glob("*.html")}
     assert on_site == {Path(v).name for v in views}, \
@@ -368,16 +370,30 @@ def _axe(frame, include: str, where: str) -> list[str]:
     return out
 
 
-# How wide the page is at a phone's width, and which elements of the article pass the edge
-# (a view, code, an output, a table or a formula scrolls inside its own box: not counted).
+# How wide the page is at a phone's width, and which elements of the article pass its edge
+# with nothing around them that scrolls sideways (code, tables, formulas and views scroll in
+# their own box: there the reader swipes; elsewhere the content is cut off or the page moves).
 JS_WIDE = """() => {
   const w = document.documentElement.clientWidth;
-  return {doc: document.documentElement.scrollWidth, w,
-          over: [...document.querySelectorAll('article.bd-article *')]
-            .filter(e => e.getBoundingClientRect().right > w + 1 &&
-                    !e.closest('.gt-site-view, .highlight, .output, table, .MathJax_Display, .MathJax'))
-            .slice(0, 5).map(e => e.tagName.toLowerCase() + '.' + e.className)};
+  const scrolls = e => {
+    for (let a = e.parentElement; a && a !== document.body; a = a.parentElement) {
+      const o = getComputedStyle(a).overflowX;
+      if ((o === 'auto' || o === 'scroll') && a.getBoundingClientRect().right <= w + 1) return true;
+    }
+    return false;
+  };
+  const over = [];
+  for (const e of document.querySelectorAll('article.bd-article *')) {
+    const r = e.getBoundingClientRect();
+    if (r.width > 0 && r.right > w + 1 && !scrolls(e))
+      over.push(e.tagName.toLowerCase() + '.' + String(e.className).slice(0, 40) +
+                ' (right ' + Math.round(r.right) + ' px)');
+  }
+  return {doc: document.documentElement.scrollWidth, w, over: over.slice(0, 6)};
 }"""
+# MathJax 2 has typeset every formula (its queue is empty), or there is no MathJax.
+JS_MATH_DONE = """() => !window.MathJax || !MathJax.Hub ||
+  (MathJax.Hub.queue && MathJax.Hub.queue.pending === 0 && !MathJax.Hub.queue.running)"""
 
 
 def _open(chromium, served, width=1300, height=900):
@@ -474,6 +490,7 @@ def test_page_in_chromium(chromium, served, site, name):
         if name in STEMS:  # the same page on a phone: nothing pushes it sideways
             page.set_viewport_size({"width": PHONE_WIDTH, "height": 800})
             page.wait_for_timeout(400)
+            page.wait_for_function(JS_MATH_DONE, timeout=30_000)
             wide = page.evaluate(JS_WIDE)
             page.screenshot(path=str(gb.SCREENSHOTS / f"site-{name}-phone.png"))
     finally:
