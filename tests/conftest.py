@@ -22,19 +22,22 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
 #: Seconds a module takes in make test (measured 18 Dec 2026 with --durations=0 on this
-#: 2-core machine). make test runs on two pytest-xdist workers with --dist loadscope: each
-#: module goes whole to the next free worker in collection order, so the long ones go first
-#: (longest-first keeps the two workers' ends close). Modules not listed keep their order.
+#: 2-core machine). make test runs on two pytest-xdist workers with --dist loadscope and
+#: --no-loadscope-reorder: each module goes whole to the next free worker in collection
+#: order, so the long ones go first (longest-first keeps the two workers' ends close).
+#: Modules not listed keep their order.
 SLOW_MODULES = {
-    "test_classroom.py": 300,
-    "test_notebooks_in_browser.py": 430,
-    "test_notebooks_under_a_hub.py": 430,
-    "test_release_in_browser.py": 270,
-    "test_site.py": 220,
-    "test_student_path.py": 50,
+    "test_classroom.py": 280,
+    "test_notebooks_under_a_hub.py": 495,
+    "test_notebooks_in_browser.py": 470,
+    "test_site.py": 310,
+    "test_release_in_browser.py": 255,
+    "test_student_path.py": 80,
+    "test_nb03_incremental.py": 60,
     "test_nb01_views.py": 50,
-    "test_nb03_incremental.py": 50,
-    "test_keyboard.py": 40,
+    "test_nb05_slerp.py": 45,
+    "test_keyboard.py": 45,
+    "test_nb04_gimbal.py": 43,
 }
 
 

@@ -658,6 +658,16 @@ JS_VIEW_HELPERS = """
 })()
 """
 
+# Draw calls each view's WebGL canvas has made so far (JS_VIEW_HELPERS counts them); None for
+# a PNG view (an <img>: its pixels change without a draw call).
+JS_DRAW_COUNTS = """
+() => [...document.querySelectorAll('%s')].map(v => {
+  if (v.tagName === 'IMG') return null;
+  const c = window.__gtCanvas(v);
+  return c ? (c.__gtDraws || 0) : null;
+})
+""" % VIEW_IMG_SELECTOR
+
 JS_OPEN = """
 async (arg) => {
   %s;

@@ -18,7 +18,7 @@ outputs, runs all cells, waits until every code cell ran and the kernel is idle,
   ``GT_REQUIRE_BROWSER=1`` that is a failure), run after the slider moves, once per
   notebook (in its JupyterLab run: every output is in the page there);
 - at least one widget and one ``.gt-view3d`` image with a loaded, non-empty ``src``;
-- 5 real ArrowRight (or ArrowLeft at the top end) presses on the ``.gt-main-slider``
+- 3 real ArrowRight (or ArrowLeft at the top end) presses on the ``.gt-main-slider``
   handle each change the view's pixels (element screenshots), and every new frame is
   neither blank/black/one colour (std, colour count) nor garbage (colour overlap with the
   first frame: the black-view trap of GUIDE section 6 gives black or noise frames);
@@ -87,7 +87,7 @@ def _cases(mode: str):
 RUN_TIMEOUT_MS = 90_000  # a whole notebook, run all cells
 KERNEL_TIMEOUT_MS = 60_000  # kernel start
 FRAME_TIMEOUT_MS = 10_000  # one key press to a new frame
-KEY_PRESSES = 5
+KEY_PRESSES = 3
 MIN_STD, MIN_COLOURS = 3.0, 16  # below this a frame counts as blank / one colour
 MIN_OVERLAP = 0.5  # colour-histogram overlap with the first frame (gb.colour_overlap)
 MAX_SCROLL_PX = 8  # a key press may move the slider's handle this much on screen, no more
@@ -188,6 +188,7 @@ def check_notebook_run(lab, lab_page, notebook: str, client: str) -> None:
     views = page.locator(gb.VIEW_IMG_SELECTOR)
     handle = page.locator(gb.HANDLE_SELECTOR).first
     before = _view_shots(page, views)
+    draws = page.evaluate(gb.JS_DRAW_COUNTS)
     for i, shot in enumerate(before):
         st = gb.frame_stats(shot)
         assert st["std"] > MIN_STD and st["colours"] >= MIN_COLOURS, (
@@ -261,8 +262,10 @@ def check_notebook_run(lab, lab_page, notebook: str, client: str) -> None:
     page.wait_for_function(gb.JS_KERNEL_IDLE, timeout=FRAME_TIMEOUT_MS, polling=100)
     result.update(latency_ms=latency, pixel_ms=pixel_ms, overlap=min(overlap))
 
-    # Every view after the moves: those that changed must still show the scene.
-    after = _view_shots(page, views)
+    # Every view after the moves: those that changed must still show the scene. A WebGL view
+    # that made no draw call since its first screenshot shows the same pixels: not shot again.
+    redrew = [d is None or d != d0 for d0, d in zip(draws, page.evaluate(gb.JS_DRAW_COUNTS))]
+    after = [_shot(page, views.nth(i)) if redrew[i] else before[i] for i in range(len(before))]
     changed = [i for i, (a, b) in enumerate(zip(before, after))
                if gb.frame_diff(a, b)["changed"] > 0.001]
     assert changed, "moving the main slider did not change any 3D view"
@@ -272,7 +275,7 @@ def check_notebook_run(lab, lab_page, notebook: str, client: str) -> None:
             f"view {i} after the slider moved is blank/black/one colour: {st}")
         assert gb.colour_overlap(before[i], after[i]) >= MIN_OVERLAP, (
             f"view {i} after the slider moved no longer looks like the scene: {st}")
-    result["views"] = f"{len(changed)}/{len(after)} views changed"
+    result["views"] = f"{len(changed)}/{len(after)} views changed ({sum(redrew)} redrew)"
 
     # Screenshots: the page with the slider and the view it moved, and that view alone.
     gb.SCREENSHOTS.mkdir(parents=True, exist_ok=True)

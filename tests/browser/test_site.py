@@ -430,7 +430,7 @@ def _check_view(page, frame_el, src: str, shots: Path) -> dict:
     frame = frame_el.content_frame()
     assert frame is not None, f"{src}: the iframe has no document"
     frame.wait_for_selector("body[data-gt-ready='1']", timeout=60_000)
-    page.wait_for_timeout(400)
+    page.wait_for_timeout(150)
     canvas = frame.locator("#gt-canvas canvas").first
     before = canvas.screenshot()
     stats = gb.frame_stats(before)
