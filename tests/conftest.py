@@ -22,9 +22,9 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
 #: Seconds a module takes in make test (measured 18 Dec 2026 with --durations=0 on this
-#: 2-core machine). make test runs on two pytest-xdist workers with --dist loadscope and
+#: 2-core machine). make test runs on three pytest-xdist workers with --dist loadscope and
 #: --no-loadscope-reorder: each module goes whole to the next free worker in collection
-#: order, so the long ones go first (longest-first keeps the two workers' ends close).
+#: order, so the long ones go first (longest-first keeps the workers' ends close).
 #: Modules not listed keep their order.
 SLOW_MODULES = {
     "test_classroom.py": 280,

@@ -1,6 +1,6 @@
 """Every notebook in headless Chromium under a JupyterHub's URL (``/user/student/``, every
 other host and port blocked): the ``hub`` cases of ``test_notebooks_in_browser.py``, whose
-docstring says what each run asserts. A module of its own so that make test's two
+docstring says what each run asserts. A module of its own so that make test's
 pytest-xdist workers (``--dist loadscope``: a module stays on one worker) share the two
 halves of about 7 minutes each.
 """
