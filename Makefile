@@ -70,7 +70,7 @@ $(STUDENT_COPIES): $(STAMP) $(wildcard notebooks/*.ipynb) tools/make_course.py t
 ## real JupyterHub (its proxy is installed from npm when npm exists; else that test skips),
 ## with axe-core (npm too) auditing every notebook's rendered outputs in the browser tests
 test: $(STAMP) $(if $(NPM),$(CHP) $(AXE))
-	$(PY) -m pytest -n 3 --dist loadscope --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
+	$(PY) -m pytest -n 2 --dist loadscope --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
 ## make test-fast: unit tests only (no notebooks, no browser, no nbgrader cycle, no site build)
 test-fast: $(STAMP)

@@ -22,7 +22,7 @@ dependencies:
   - hypothesis>=6.100
   - scipy>=1.11
   - nbval>=0.11
-  - pytest-xdist>=3.9
+  - pytest-xdist>=3.5
   - pyyaml>=6
   - nbgrader>=0.9.5
   - colour-science>=0.4.4

@@ -21,42 +21,14 @@ settings.register_profile("thorough", max_examples=2000, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
-#: Seconds a module takes in make test (measured 18 Dec 2026 with --durations=0 on this
-#: 2-core machine). make test runs on three pytest-xdist workers with --dist loadscope and
-#: --no-loadscope-reorder: each module goes whole to the next free worker in collection
-#: order, so the long ones go first (longest-first keeps the workers' ends close).
-#: Modules not listed keep their order.
-SLOW_MODULES = {
-    "test_classroom.py": 280,
-    "test_notebooks_under_a_hub.py": 495,
-    "test_notebooks_in_browser.py": 470,
-    "test_site.py": 310,
-    "test_release_in_browser.py": 255,
-    "test_student_path.py": 80,
-    "test_nb03_incremental.py": 60,
-    "test_nb01_views.py": 50,
-    "test_nb05_slerp.py": 45,
-    "test_keyboard.py": 45,
-    "test_nb04_gimbal.py": 43,
-}
-
-
 def pytest_collection_modifyitems(config, items):
-    """Run the browser tests last, and within each group the slow modules first.
+    """Run the browser tests last.
 
-    The browser tests are the slowest, and Playwright's sync API keeps an asyncio loop
-    running on the main thread for the rest of the session, which would break unit tests
-    that start their own loop (the views' cross-thread test): on each worker every browser
-    module comes after every other (loadscope hands modules out in this order). Within a
-    module the order stays as written.
+    They are the slowest, and Playwright's sync API keeps an asyncio loop
+    running on the main thread for the rest of the session, which would break
+    unit tests that start their own loop (the views' cross-thread test).
     """
-    # a module with any browser test goes with them, whole (one unit for loadscope)
-    browser = {item.path for item in items if item.get_closest_marker("browser") is not None}
-
-    def key(item):
-        return item.path in browser, -SLOW_MODULES.get(item.path.name, 0), str(item.path)
-
-    items.sort(key=key)
+    items.sort(key=lambda item: item.get_closest_marker("browser") is not None)
 
 
 import numpy as _np  # noqa: E402

@@ -62,7 +62,7 @@ def _cases(mode: str):
     """(notebook, mode, client) of one mode: each notebook once per mode and once per client.
 
     The ``local`` cases run here, the ``hub`` cases in ``test_notebooks_under_a_hub.py``: two
-    modules of about 7 minutes each, so make test's pytest-xdist workers share them
+    modules of about 7 minutes each, so make test's two pytest-xdist workers share them
     (``--dist loadscope`` keeps a module on one worker).
 
     Alternating keeps the cost of the JupyterLab-only suite (two runs per notebook) while
