@@ -70,7 +70,9 @@ BOOK_PAGES = ["search", "genindex"]
 PHONE_WIDTH = 390
 
 
+@functools.lru_cache(maxsize=1)
 def _rules():
+    """tests/test_course_rules.py as a module (loaded once: its reveal rule is reused here)."""
     spec = importlib.util.spec_from_file_location("gt_course_rules",
                                                   ROOT / "tests" / "test_course_rules.py")
     module = importlib.util.module_from_spec(spec)
